@@ -3,7 +3,7 @@
 # machine: the same scheme (PySPH's EDAC in its transport-velocity form), kernel (quintic,
 # h = dx), c0 = 10, PEC integrator and fixed step, the same number of steps.
 #
-# Usage: bash scripts/compare_pysph.sh [NX] [TF]     (default 100 0.5: 1100 steps)
+# Usage: bash scripts/compare_pysph.sh [NX] [TF]     (default 100 0.5: 2200 steps)
 # The first run installs PySPH 1.0b2 (about 4 minutes; see ../shared/peers/README.md).
 set -euo pipefail
 NX=${1:-100}; TF=${2:-0.5}

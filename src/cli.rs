@@ -183,4 +183,8 @@ pub struct RunArgs {
     /// Stop after this many steps (for benchmarks and tests).
     #[arg(long)]
     pub max_steps: Option<u64>,
+    /// Neighbour skin, as a fraction of h: neighbour lists reach this much farther than the
+    /// support and are kept until a particle has moved half of it (0: rebuilt every step).
+    #[arg(long, default_value_t = 0.2, allow_negative_numbers = true)]
+    pub skin: f64,
 }

@@ -39,6 +39,8 @@ struct Config {
     max_steps: Option<u64>,
     dt: Option<f64>,
     quiet: bool,
+    /// Neighbour skin as a fraction of h.
+    skin: f64,
 }
 
 /// Runs `sph run` and prints the summary; the error is one line for the user.
@@ -91,6 +93,9 @@ fn validate(args: &RunArgs) -> Result<Config, String> {
     }
     let turbulence = turbulence(args)?;
     schemes::check(scheme, turbulence.as_ref())?;
+    if !(args.skin >= 0.0 && args.skin <= 1.0) {
+        return Err(format!("--skin {}: the neighbour skin is a fraction of h in [0, 1]", args.skin));
+    }
     if args.outputs == 0 {
         return Err("--outputs 0: at least one output is needed".into());
     }
@@ -122,6 +127,7 @@ fn validate(args: &RunArgs) -> Result<Config, String> {
         max_steps: args.max_steps,
         dt: args.dt.map(|dt| positive("dt", dt)).transpose()?,
         quiet: args.quiet,
+        skin: args.skin,
     })
 }
 
@@ -185,6 +191,10 @@ pub struct Summary {
     pub threads: usize,
     pub wall_seconds: f64,
     pub ms_per_step: f64,
+    /// The neighbour skin, as a fraction of h.
+    pub skin: f64,
+    /// Rebuilds of the neighbour search (binning and reordering) in this run.
+    pub rebuilds: u64,
     pub decay_rate: f64,
     pub decay_rate_exact: f64,
     pub decay_rate_error: f64,
@@ -196,6 +206,17 @@ pub struct Summary {
     pub mean_eddy_viscosity: f64,
     pub max_eddy_viscosity: f64,
     pub stopped_early: bool,
+    /// Where the wall time went: each stage, the neighbour search, the integrator, the checks
+    /// and the output, in seconds and as a share of `wall_seconds`.
+    pub seconds_by_part: Vec<PartTime>,
+}
+
+/// The wall time of one part of a run.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct PartTime {
+    pub part: String,
+    pub seconds: f64,
+    pub share: f64,
 }
 
 fn run_tgv2d(config: &Config) -> Result<(Summary, Vec<Diagnostics>), String> {
@@ -230,7 +251,8 @@ fn run_tgv2d(config: &Config) -> Result<(Summary, Vec<Diagnostics>), String> {
             (particles, SolverInfo { t: 0.0, dt: 0.0, count: 0 }, Vec::new())
         }
     };
-    let system = System::new(particles, case.domain().map_err(err)?, config.kernel.radius_scale()).map_err(err)?;
+    let mut system = System::new(particles, case.domain().map_err(err)?, config.kernel.radius_scale()).map_err(err)?;
+    system.set_neighbour_skin(config.skin * case.h()).map_err(err)?;
     let scheme = with_kernel!(config.kernel, |k| schemes::build::<2, _>(config.scheme, &parameters, k));
     let mut solver = if config.restart.is_some() {
         Solver::resume(system, scheme, start.t, start.count)
@@ -256,6 +278,7 @@ fn run_tgv2d(config: &Config) -> Result<(Summary, Vec<Diagnostics>), String> {
     let started = Instant::now();
     let first_step = solver.count();
     let mut stopped_early = false;
+    let mut output_time = std::time::Duration::ZERO;
     while solver.time() < config.tf - eps {
         let next = output_times.iter().copied().find(|&t| t > solver.time() + eps).unwrap_or(config.tf);
         if let Err(e) = solver.step(next - solver.time()) {
@@ -267,7 +290,9 @@ fn run_tgv2d(config: &Config) -> Result<(Summary, Vec<Diagnostics>), String> {
         let interrupted =
             stop.load(Ordering::SeqCst) || config.max_steps.is_some_and(|m| solver.count() - first_step >= m);
         if at_output || interrupted {
+            let writing = Instant::now();
             output.write(&mut solver, case, &mut history)?;
+            output_time += writing.elapsed();
             progress.line(history.last().expect("just written"), solver.count());
         }
         if interrupted {
@@ -299,6 +324,8 @@ fn run_tgv2d(config: &Config) -> Result<(Summary, Vec<Diagnostics>), String> {
         threads: rayon::current_num_threads(),
         wall_seconds,
         ms_per_step: 1e3 * wall_seconds / steps.max(1) as f64,
+        skin: config.skin,
+        rebuilds: solver.system.rebuilds(),
         decay_rate,
         decay_rate_exact: case.decay_rate(),
         decay_rate_error: (decay_rate / case.decay_rate() - 1.0).abs(),
@@ -313,6 +340,18 @@ fn run_tgv2d(config: &Config) -> Result<(Summary, Vec<Diagnostics>), String> {
         mean_eddy_viscosity: last.mean_eddy_viscosity,
         max_eddy_viscosity: last.max_eddy_viscosity,
         stopped_early,
+        seconds_by_part: solver
+            .timings()
+            .parts()
+            .iter()
+            .map(|(part, time)| (part.as_str(), *time))
+            .chain([("output", output_time)])
+            .map(|(part, time)| PartTime {
+                part: part.into(),
+                seconds: time.as_secs_f64(),
+                share: time.as_secs_f64() / wall_seconds,
+            })
+            .collect(),
     };
     output.finish(&summary, &history, case)?;
     if stopped_early && stop.load(Ordering::SeqCst) {

@@ -69,8 +69,11 @@ fn edac_is_as_accurate_when_nx_is_2_mod_4() {
 
 #[test]
 fn delta_plus_decays_at_the_exact_rate() {
-    // Measured: decay-rate error 1.3 %, L1 0.019 at t = 1.
-    accuracy("delta-plus", "", 1.0, 0.02, 0.03);
+    // Measured: decay-rate error 2.0 %, L1 0.020 at t = 1 (1.3 % without the neighbour skin).
+    // The fit at nx = 32 moves with round-off: perturbing the lattice by 1e-12 Δx (seeds 1-3)
+    // gives 1.5, 1.5 and 1.8 %, skins of 0.1-0.3 h give 1.0-2.0 %, so the bound leaves room
+    // for that spread.
+    accuracy("delta-plus", "", 1.0, 0.025, 0.03);
 }
 
 #[test]

@@ -44,11 +44,37 @@ fn a_restarted_run_ends_bit_identical_to_an_uninterrupted_one() {
         .unwrap();
     let _ = info;
     let resumed = tempfile::tempdir().unwrap();
-    simulate(&args(&format!("{base} --out {} --restart {}", resumed.path().display(), middle.display()))).unwrap();
+    let summary =
+        simulate(&args(&format!("{base} --out {} --restart {}", resumed.path().display(), middle.display()))).unwrap();
     let (a, info_a) = read_snapshot::<2>(last_snapshot(whole.path())).unwrap();
     let (b, info_b) = read_snapshot::<2>(last_snapshot(resumed.path())).unwrap();
     assert_eq!(info_a, info_b);
     assert!(a == b, "the restarted run differs from the uninterrupted one");
+    // With the default neighbour skin the lists are kept over several steps, so the restart
+    // took up lists built before the snapshot (from `x_nnps`) and not only fresh ones.
+    let steps = info_b.count - read_snapshot::<2>(middle).unwrap().1.count;
+    assert!(summary.rebuilds < steps, "{} rebuilds in {steps} steps", summary.rebuilds);
+    assert!(a.get("fluid").unwrap().has("x_nnps"));
+}
+
+#[test]
+fn a_restarted_run_without_a_skin_ends_bit_identical_too() {
+    let whole = tempfile::tempdir().unwrap();
+    let base = "sph run tgv2d --scheme edac --nx 16 --re 100 --tf 0.02 --outputs 2 --skin 0";
+    simulate(&args(&format!("{base} --out {}", whole.path().display()))).unwrap();
+    let middle = std::fs::read_dir(whole.path())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| {
+            p.extension().is_some_and(|e| e == "hdf5") && (read_snapshot::<2>(p).unwrap().1.t - 0.01).abs() < 1e-9
+        })
+        .unwrap();
+    let resumed = tempfile::tempdir().unwrap();
+    simulate(&args(&format!("{base} --out {} --restart {}", resumed.path().display(), middle.display()))).unwrap();
+    let (a, _) = read_snapshot::<2>(last_snapshot(whole.path())).unwrap();
+    let (b, _) = read_snapshot::<2>(last_snapshot(resumed.path())).unwrap();
+    assert!(a == b, "the restarted run differs from the uninterrupted one");
+    assert!(!a.get("fluid").unwrap().has("x_nnps"));
 }
 
 #[test]
@@ -63,6 +89,7 @@ fn bad_arguments_are_one_line_errors() {
             "sph run tgv2d --kernel spline",
             "kernel: unknown kernel `spline`; the kernels are: cubic, quintic, wendland-c2, wendland-c4, wendland-c6, gaussian",
         ),
+        ("sph run tgv2d --skin -0.1", "--skin -0.1: the neighbour skin is a fraction of h in [0, 1]"),
         (
             "sph run tgv2d --integrator leapfrog",
             "unknown integrator `leapfrog`: the integrators are euler, pec, epec, rk2, rk4, verlet",

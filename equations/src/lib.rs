@@ -10,6 +10,7 @@
 //! | [`tvf`] | transport-velocity pressure gradient, artificial stress, viscosity |
 //! | [`delta`] | δ-SPH density diffusion, δ⁺-SPH particle shifting |
 //! | [`gradient`] | Bonet–Lok correction matrix and corrected kernel gradient, velocity and density gradients |
+//! | [`pair_terms`] | the pair factors several of them share: the volume factor, the harmonic mean, Morris' factor |
 //! | [`turbulence`] | eddy-viscosity models (mixing length, Smagorinsky, wall-damped Smagorinsky, WALE, σ), the SPS and Boussinesq stresses, the stress divergence and the Monaghan–Cleary–Gingold form |
 //!
 //! Property names: `x` position, `v` velocity, `acc` acceleration dv/dt, `m` mass, `h`
@@ -26,6 +27,7 @@ pub mod basic;
 pub mod delta;
 pub mod edac;
 pub mod gradient;
+pub mod pair_terms;
 pub mod turbulence;
 pub mod tvf;
 

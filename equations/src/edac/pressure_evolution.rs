@@ -1,5 +1,7 @@
 use sph_runtime::prelude::*;
 
+use crate::pair_terms::{harmonic_mean, morris_factor, volume_factor};
+
 /// The EDAC pressure evolution, survey eq. (2.94) (Ramachandran & Puri 2019,
 /// doi:10.1016/j.compfluid.2018.11.023, after Clausen 2013): pressure is advanced by
 ///
@@ -67,9 +69,8 @@ impl EdacPressureEvolution {
         dwij: Vector<D>,
     ) {
         let compression = d_rho * self.c0 * self.c0 * s_m / s_rho * vij.dot(&dwij);
-        let (vi, vj) = (1.0 / d_V, 1.0 / s_V);
-        let eta = 2.0 * self.nu * d_rho * s_rho / (d_rho + s_rho);
-        let damping = (vi * vi + vj * vj) / d_m * eta * xij.dot(&dwij) / (r2ij + 0.01 * hij * hij) * (d_p - s_p);
+        let eta = self.nu * harmonic_mean(d_rho, s_rho);
+        let damping = volume_factor(d_V, s_V, d_m) * eta * morris_factor(&xij, &dwij, r2ij, hij) * (d_p - s_p);
         *d_ap += compression + damping;
     }
 }

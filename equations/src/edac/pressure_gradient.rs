@@ -1,5 +1,7 @@
 use sph_runtime::prelude::*;
 
+use crate::pair_terms::volume_factor;
+
 /// The EDAC momentum pressure gradient with the transport velocity (Ramachandran & Puri
 /// 2019, doi:10.1016/j.compfluid.2018.11.023; PySPH's `edac.MomentumEquationPressureGradient`):
 /// the transport-velocity form (Adami, Hu & Adams 2013, doi:10.1016/j.jcp.2013.01.043,
@@ -52,7 +54,7 @@ impl EdacPressureGradient {
         dwij: Vector<D>,
     ) {
         let pij = (s_rho * (d_p - d_pavg) + d_rho * (s_p - d_pavg)) / (d_rho + s_rho);
-        let volumes = (1.0 / (d_V * d_V) + 1.0 / (s_V * s_V)) / d_m;
+        let volumes = volume_factor(d_V, s_V, d_m);
         *d_acc -= dwij * (volumes * pij);
         *d_acchat -= dwij * (volumes * self.pb);
     }

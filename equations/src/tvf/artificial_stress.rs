@@ -1,5 +1,7 @@
 use sph_runtime::prelude::*;
 
+use crate::pair_terms::volume_factor;
+
 /// The artificial stress of the transport-velocity formulation (Adami, Hu & Adams 2013,
 /// doi:10.1016/j.jcp.2013.01.043, eq. 8; survey §2.1.3; PySPH's
 /// `MomentumEquationArtificialStress`):
@@ -35,7 +37,7 @@ impl TvfArtificialStress {
     ) {
         let stress = |rho: f64, v: Vector<D>, vhat: Vector<D>| (v * (vhat - v).transpose()) * rho;
         let a = (stress(d_rho, d_v, d_vhat) + stress(s_rho, s_v, s_vhat)) * 0.5;
-        let volumes = (1.0 / (d_V * d_V) + 1.0 / (s_V * s_V)) / d_m;
+        let volumes = volume_factor(d_V, s_V, d_m);
         *d_acc += a * dwij * volumes;
     }
 }

@@ -1,5 +1,7 @@
 use sph_runtime::prelude::*;
 
+use crate::pair_terms::volume_factor;
+
 /// The transport-velocity pressure gradient, survey eq. (2.18) (Adami, Hu & Adams 2013,
 /// doi:10.1016/j.jcp.2013.01.043, eqs. 7, 8 and 13 as PySPH's
 /// `transport_velocity.MomentumEquationPressureGradient` numbers them):
@@ -53,7 +55,7 @@ impl TvfPressureGradient {
         dwij: Vector<D>,
     ) {
         let pij = (s_rho * d_p + d_rho * s_p) / (d_rho + s_rho);
-        let volumes = (1.0 / (d_V * d_V) + 1.0 / (s_V * s_V)) / d_m;
+        let volumes = volume_factor(d_V, s_V, d_m);
         *d_acc -= dwij * (volumes * pij);
         *d_acchat -= dwij * (volumes * self.pb);
     }

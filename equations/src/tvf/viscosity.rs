@@ -1,5 +1,7 @@
 use sph_runtime::prelude::*;
 
+use crate::pair_terms::{harmonic_mean, morris_factor, volume_factor};
+
 /// The viscous term of the transport-velocity formulation, survey eq. (2.18) (Adami, Hu &
 /// Adams 2013, doi:10.1016/j.jcp.2013.01.043, eq. 8, after Morris, Fox & Zhu 1997,
 /// doi:10.1006/jcph.1997.5776; PySPH's `transport_velocity.MomentumEquationViscosity`):
@@ -38,10 +40,9 @@ impl TvfViscosity {
         hij: f64,
         dwij: Vector<D>,
     ) {
-        let (eta_i, eta_j) = (self.nu * d_rho, self.nu * s_rho);
-        let eta = 2.0 * eta_i * eta_j / (eta_i + eta_j);
-        let volumes = (1.0 / (d_V * d_V) + 1.0 / (s_V * s_V)) / d_m;
-        *d_acc += vij * (volumes * eta * xij.dot(&dwij) / (r2ij + 0.01 * hij * hij));
+        // η̃_ij = 2η_iη_j/(η_i + η_j) = ν · 2ρ_iρ_j/(ρ_i + ρ_j) for η = νρ.
+        let eta = self.nu * harmonic_mean(d_rho, s_rho);
+        *d_acc += vij * (volume_factor(d_V, s_V, d_m) * eta * morris_factor(&xij, &dwij, r2ij, hij));
     }
 }
 

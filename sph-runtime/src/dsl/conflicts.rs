@@ -69,6 +69,33 @@ pub fn check(group: &str, set: &str, equations: &[EquationInfo], same_set: bool)
     Ok(())
 }
 
+/// True when the per-destination phases (`initialize`, `post_loop`) can run inside the pair
+/// sweep, each destination's right before and right after its own pair loop: when no
+/// property they write is read at source particles of the same set in the pair phase (by an
+/// equation or by the pair quantities). Then a sweep sees exactly what the three separate
+/// passes would show it, so the results are the same bit for bit, in one pass instead of three.
+pub fn per_destination_phases_fuse(equations: &[EquationInfo], same_set: bool) -> bool {
+    if !same_set {
+        return true;
+    }
+    let pair_needs = equations.iter().fold(PairNeeds::NONE, |acc, e| acc.with(e.pair));
+    let implied = implied_source_reads(pair_needs);
+    let read_at_sources = |property: &str| {
+        implied.contains(&property)
+            || equations.iter().any(|e| {
+                e.access.iter().any(|a| a.phase == Phase::Interact && a.side == Side::Src && a.property == property)
+            })
+    };
+    !equations.iter().any(|e| {
+        e.access.iter().any(|a| {
+            matches!(a.phase, Phase::Initialize | Phase::PostLoop)
+                && a.side == Side::Dst
+                && a.write
+                && read_at_sources(a.property)
+        })
+    })
+}
+
 /// Rule 2: no equation reads in the pair phase what another accumulates there.
 fn partial_sums(group: &str, equations: &[EquationInfo]) -> Result<()> {
     let in_pair_phase = |a: &&super::access::Access| a.phase == Phase::Interact && a.side == Side::Dst;

@@ -53,6 +53,9 @@ pub struct Group<const D: usize, K, E> {
     equations: E,
     options: GroupOptions,
     checked: bool,
+    /// `initialize` and `post_loop` run inside the pair sweep (see
+    /// [`conflicts::per_destination_phases_fuse`]); known after the check.
+    fused: bool,
 }
 
 impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> {
@@ -66,6 +69,7 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> 
             equations,
             options: GroupOptions::default(),
             checked: false,
+            fused: false,
         }
     }
 
@@ -112,7 +116,10 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> 
     /// One pass of every phase.
     fn sweep(&mut self, system: &mut System<D>, dst: usize, sources: &[usize], t: f64, dt: f64) -> Result<()> {
         let real = self.options.real;
-        if E::PHASES.contains(Phases::INITIALIZE) {
+        let pair_sweep = E::PHASES.contains(Phases::INTERACT) && !sources.is_empty();
+        // Inside the pair sweep, when fused; otherwise each phase is a pass of its own.
+        let fused = pair_sweep && self.fused;
+        if E::PHASES.contains(Phases::INITIALIZE) && !fused {
             let set = &mut system.particles_mut().sets_mut()[dst];
             let cols = E::bind_initialize(set)?;
             let equations = &self.equations;
@@ -120,10 +127,10 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> 
             // its own entries.
             for_each_destination(set, real, |i| unsafe { equations.initialize(&cols, i, t, dt) });
         }
-        if E::PHASES.contains(Phases::INTERACT) && !sources.is_empty() {
+        if pair_sweep {
             self.interact(system, dst, sources, t, dt)?;
         }
-        if E::PHASES.contains(Phases::POST_LOOP) {
+        if E::PHASES.contains(Phases::POST_LOOP) && !fused {
             let set = &mut system.particles_mut().sets_mut()[dst];
             let cols = E::bind_post_loop(set)?;
             let equations = &self.equations;
@@ -144,6 +151,10 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> 
         let sets = particles.sets_mut();
         let dst_cols = E::bind_pair_dst(&mut sets[dst])?;
         let dst_geometry = Geometry::bind::<E>(&mut sets[dst])?;
+        let (initialize, post_loop) =
+            (self.fused && E::PHASES.contains(Phases::INITIALIZE), self.fused && E::PHASES.contains(Phases::POST_LOOP));
+        let initialize_cols = initialize.then(|| E::bind_initialize(&mut sets[dst])).transpose()?;
+        let post_loop_cols = post_loop.then(|| E::bind_post_loop(&mut sets[dst])).transpose()?;
         let mut src = Vec::with_capacity(sources.len());
         for &s in sources {
             let cols = E::bind_pair_src(&mut sets[s])?;
@@ -160,7 +171,12 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> 
             // What the pair bodies write at the destination is held in `acc` (registers, once
             // inlined) during the traversal and stored once after it: the same operations in
             // the same order as writing through to the columns (see `accumulators`).
+            // When fused, `initialize` and `post_loop` write only destination i's entries,
+            // which no neighbour reads in this sweep (see `per_destination_phases_fuse`).
             unsafe {
+                if let Some(cols) = &initialize_cols {
+                    equations.initialize(cols, i, t, dt);
+                }
                 let values = E::load_pair_values(&dst_cols, i);
                 let here = dst_geometry.at::<E>(i);
                 let mut acc = Accumulators::default();
@@ -173,6 +189,9 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> 
                     }
                 }
                 E::store_accumulators(&dst_cols, i, &acc);
+                if let Some(cols) = &post_loop_cols {
+                    equations.post_loop(cols, i, t, dt);
+                }
             }
         });
         Ok(())
@@ -292,7 +311,7 @@ unsafe fn pair_quantities<const D: usize, K: Kernel<D>, E: EquationList<D>>(
         } else if pair.hij == here.h {
             here.inv_h
         } else {
-            1.0 / pair.hij
+            reciprocal(pair.hij)
         };
         if needs.contains(PairNeeds::WIJ) {
             pair.wij = kernel.value_inv_h(pair.rij, pair.hij, inv_h);
@@ -308,6 +327,16 @@ unsafe fn pair_quantities<const D: usize, K: Kernel<D>, E: EquationList<D>>(
         }
     }
     pair
+}
+
+/// `1.0 / h`, out of line: as a call, the division is done only on the branch that needs it.
+/// Inlined, the compiler computes it for every pair and selects (divisions do not trap), which
+/// puts a division on every pair's critical path even when h is uniform and the branch is
+/// never taken.
+#[cold]
+#[inline(never)]
+fn reciprocal(h: f64) -> f64 {
+    1.0 / h
 }
 
 impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Stage<D> for Group<D, K, E> {
@@ -356,6 +385,7 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Stage<D> for Gr
         if !self.checked {
             // The access rules make the unsafe sweeps sound: check them before the first run.
             self.check(system)?;
+            self.fused = conflicts::per_destination_phases_fuse(&E::describe(), self.sources.contains(&self.dst));
             self.checked = true;
         }
         let (dst, sources) = self.indices(system)?;

@@ -26,7 +26,7 @@ pub use equation::{Equation, EquationList, Nothing};
 pub use group::{Group, GroupOptions};
 pub use pair::Pair;
 pub use stage::Stage;
-pub use system::System;
+pub use system::{LISTED_POSITION, System};
 
 #[cfg(test)]
 mod tests;

@@ -465,3 +465,98 @@ fn reading_a_partial_sum_of_another_equation_is_refused() {
         .run(&mut sys, 0.0, 0.0)
         .unwrap();
 }
+
+/// A system of `n`² jittered particles, each with its original index as `id`, with a
+/// neighbour skin of `skin` h.
+fn jittered(n: usize, skin: f64) -> System<2> {
+    let (mut particles, domain) = lattice(n);
+    let set = &mut particles.sets_mut()[0];
+    let ids: Vec<f64> = (0..set.len()).map(|i| i as f64).collect();
+    set.set_scalar("id", ids).unwrap();
+    let mut sys = System::new(particles, domain, 2.0).unwrap();
+    jostle(&mut sys, n, 0.2, 0);
+    sys.set_neighbour_skin(skin * 1.2 / n as f64).unwrap();
+    sys
+}
+
+/// Moves every particle by up to `step` · Δx per axis, by a function of its `id` and `seed`
+/// (so the same particle moves alike in systems that ordered their particles differently),
+/// and marks the neighbours stale.
+fn jostle(sys: &mut System<2>, n: usize, step: f64, seed: u64) {
+    let dx = 1.0 / n as f64;
+    let set = sys.particles_mut().get_mut("fluid").unwrap();
+    let ids = set.scalar("id").unwrap().to_vec();
+    for (x, id) in set.vector_mut("x").unwrap().iter_mut().zip(ids) {
+        let phase = id * 12.9898 + seed as f64 * 78.233;
+        *x += Vector::<2>::new(phase.sin(), (1.7 * phase).cos()) * (step * dx);
+    }
+    sys.update_neighbours().unwrap();
+}
+
+/// Σ_j m_j W_ij of every particle, in the order of `id`.
+fn densities_by_id(sys: &mut System<2>) -> Vec<(f64, f64)> {
+    Group::new("density", "fluid", &["fluid"], TestKernel, (Density,)).boxed().run(sys, 0.0, 0.0).unwrap();
+    let set = sys.particles().get("fluid").unwrap();
+    let mut by_id: Vec<(f64, f64)> =
+        set.scalar("id").unwrap().iter().copied().zip(set.scalar("rho").unwrap().iter().copied()).collect();
+    by_id.sort_by(|a, b| a.0.total_cmp(&b.0));
+    by_id
+}
+
+#[test]
+fn lists_with_a_skin_give_the_sums_of_fresh_lists() {
+    let n = 24;
+    let (mut fresh, mut kept) = (jittered(n, 0.0), jittered(n, 0.3));
+    for step in 0..8 {
+        // Moves of up to 0.04 Δx per axis: under half the skin (0.18 Δx) for the first few,
+        // beyond it later, so the kept lists are both reused and rebuilt.
+        let (a, b) = (densities_by_id(&mut fresh), densities_by_id(&mut kept));
+        assert_eq!(a.len(), b.len());
+        for ((ida, ra), (idb, rb)) in a.iter().zip(&b) {
+            assert_eq!(ida, idb, "step {step}");
+            // The same pairs; only the order of the sum may differ.
+            assert!((ra - rb).abs() <= 1e-14 * ra, "step {step}: {ra} against {rb}");
+        }
+        // The same direction field every time: the displacements add up.
+        jostle(&mut fresh, n, 0.04, 1);
+        jostle(&mut kept, n, 0.04, 1);
+    }
+    assert_eq!(fresh.rebuilds(), 8);
+    assert_eq!(kept.neighbour_skin(), 0.3 * 1.2 / n as f64);
+    assert!(kept.rebuilds() >= 2 && kept.rebuilds() <= 4, "{} rebuilds", kept.rebuilds());
+}
+
+#[test]
+fn a_bad_skin_is_an_error() {
+    let mut sys = system(8);
+    for skin in [-0.1, f64::NAN, f64::INFINITY] {
+        let err = sys.set_neighbour_skin(skin).unwrap_err().to_string();
+        assert!(err.contains("skin") && err.contains("must be finite and not negative"), "{err}");
+    }
+}
+
+/// Grows h: not allowed with lists kept over several steps.
+struct GrowH;
+
+#[equation]
+impl GrowH {
+    fn post_loop(&self, d_h: &mut f64) {
+        *d_h *= 1.001;
+    }
+}
+
+#[test]
+fn a_scheme_that_changes_h_cannot_keep_neighbour_lists() {
+    use crate::integrator::{Integrated, Integrator, IntegratorKind};
+    use crate::solver::{Scheme, Solver, TimeStep};
+    let scheme = || {
+        let stages = vec![Group::new("grow", "fluid", &[], TestKernel, (GrowH,)).boxed()];
+        let integrator = Integrator::new(IntegratorKind::Euler, vec![Integrated::new("fluid", "x", "v")]);
+        Scheme::new("growing", stages, integrator, TimeStep::Fixed(1e-3))
+    };
+    let mut sys = system(8);
+    sys.set_neighbour_skin(0.01).unwrap();
+    let err = Solver::new(sys, scheme()).err().expect("refused").to_string();
+    assert!(err.contains("`GrowH` of group `grow` changes the smoothing length `h`"), "{err}");
+    assert!(Solver::new(system(8), scheme()).is_ok(), "without a skin h may change");
+}

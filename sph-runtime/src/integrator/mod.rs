@@ -12,7 +12,7 @@ use crate::dsl::System;
 use crate::error::Result;
 
 pub use kind::IntegratorKind;
-pub use update::{axpy, combine, copy};
+pub use update::{Combination, axpy, combine, combine_all, copy};
 
 /// One integrated variable: property `state` of set `set` advanced with `rate`.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -201,19 +201,46 @@ impl Integrator {
         Ok(())
     }
 
+    /// Applies the combination `f` gives each variable, one pass per set over its particles
+    /// with the variables in order ([`combine_all`]).
+    fn apply<const D: usize>(
+        &self,
+        system: &mut System<D>,
+        f: impl Fn(&Integrated) -> Option<Combination>,
+    ) -> Result<()> {
+        let mut sets: Vec<(&str, Vec<Combination>)> = Vec::new();
+        for v in &self.variables {
+            let Some(c) = f(v) else { continue };
+            match sets.iter_mut().find(|(set, _)| *set == v.set) {
+                Some((_, combinations)) => combinations.push(c),
+                None => sets.push((&v.set, vec![c])),
+            }
+        }
+        for (set, combinations) in sets {
+            combine_all(system.particles_mut().get_mut(set)?, &combinations)?;
+        }
+        Ok(())
+    }
+
     /// state0 = state, for every variable but transport velocities.
     fn save<const D: usize>(&self, system: &mut System<D>) -> Result<()> {
-        self.each(system, |set, v| if v.base.is_none() { copy(set, &v.saved(), &v.state) } else { Ok(()) })
+        self.apply(system, |v| {
+            v.base.is_none().then(|| Combination { out: v.saved(), a: v.state.clone(), terms: vec![] })
+        })
     }
 
     /// rate_k = rate, for every variable.
     fn keep_rates<const D: usize>(&self, system: &mut System<D>, k: usize) -> Result<()> {
-        self.each(system, |set, v| copy(set, &v.stage_rate(k), &v.rate))
+        self.apply(system, |v| Some(Combination { out: v.stage_rate(k), a: v.rate.clone(), terms: vec![] }))
     }
 
-    /// state = state0 + h · rate for every variable (in order), then rebin.
+    /// state = state0 + h · rate for every variable (in order; a transport velocity from its
+    /// base), then rebin.
     fn advance<const D: usize>(&self, system: &mut System<D>, h: f64) -> Result<()> {
-        self.each(system, |set, v| v.advance(set, h))?;
+        self.apply(system, |v| {
+            let a = v.base.clone().unwrap_or_else(|| v.saved());
+            Some(Combination { out: v.state.clone(), a, terms: vec![(h, v.rate.clone())] })
+        })?;
         system.update_neighbours()
     }
 }

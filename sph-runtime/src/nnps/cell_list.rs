@@ -26,8 +26,11 @@ pub struct NeighbourSearch<const D: usize> {
     max_cells: usize,
     /// The grid of the last successful rebuild; `None` before one, or after a failed one.
     pub(crate) grid: Option<Grid<D>>,
-    /// The support radius the grid was built for.
+    /// The largest support radius of the last rebuild (the grid's cells are at least this
+    /// plus the skin wide).
     pub(crate) support: f64,
+    /// How much farther than the support neighbour lists reach (see [`Self::set_skin`]).
+    pub(crate) skin: f64,
     /// The largest smoothing length of the last rebuild, over all sets.
     pub(crate) largest_h: f64,
     /// One cell list per particle set, in the order of `Particles::sets`.
@@ -58,6 +61,7 @@ impl<const D: usize> NeighbourSearch<D> {
             max_cells: DEFAULT_MAX_CELLS,
             grid: None,
             support: 0.0,
+            skin: 0.0,
             largest_h: 0.0,
             sets: Vec::new(),
         })
@@ -94,6 +98,28 @@ impl<const D: usize> NeighbourSearch<D> {
     pub fn cells_of(&self, set: usize) -> Option<&[u32]> {
         self.grid.as_ref()?;
         self.sets.get(set).map(|s| s.cell.as_slice())
+    }
+
+    /// The distance beyond the support that neighbour lists reach (0 unless set).
+    pub fn skin(&self) -> f64 {
+        self.skin
+    }
+
+    /// Makes neighbour lists reach `skin` farther than the support: the rule becomes
+    /// |x_ij| < `radius_scale` · max(h_i, h_j) + `skin`, and the cells are at least the support
+    /// plus the skin wide. Such a list still holds every pair within the support after each
+    /// particle moved by less than `skin / 2` (with h unchanged), so it can be reused over
+    /// several steps by a sweep that skips the pairs beyond the support (Verlet lists). Takes
+    /// effect at the next rebuild. Fails unless `skin` is finite and not negative.
+    pub fn set_skin(&mut self, skin: f64) -> Result<()> {
+        if !(skin >= 0.0 && skin.is_finite()) {
+            return Err(SphError::BadSetting {
+                what: "neighbour search skin".into(),
+                reason: format!("{skin} must be finite and not negative"),
+            });
+        }
+        self.skin = skin;
+        Ok(())
     }
 
     /// The largest number of cells a rebuild may allocate ([`DEFAULT_MAX_CELLS`] unless
@@ -159,7 +185,7 @@ impl<const D: usize> NeighbourSearch<D> {
         let radius_scale = self.radius_scale;
         check::periodic_lengths(&self.domain, radius_scale, largest, sets)?;
         let support = radius_scale * largest.h;
-        let grid = Grid::new(&self.domain, support, self.max_cells)
+        let grid = Grid::new(&self.domain, support + self.skin, self.max_cells)
             .map_err(|cells| check::too_many_cells(&self.domain, radius_scale, largest, sets, cells, self.max_cells))?;
         self.sets.resize_with(sets.len(), SetCells::default);
         for ((set, cells), h) in sets.iter().zip(&mut self.sets).zip(h_max) {

@@ -98,6 +98,7 @@ impl<const D: usize> Domain<D> {
 
     /// The position brought into `[lo, hi)` on the periodic axes (any distance outside);
     /// non-periodic axes are left as they are.
+    #[inline]
     pub fn wrap(&self, mut x: Vector<D>) -> Vector<D> {
         for a in 0..D {
             if self.periodic[a] {

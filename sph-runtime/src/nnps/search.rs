@@ -29,16 +29,17 @@ impl<const D: usize> NeighbourSearch<D> {
     /// [`Particles::sets`]), from the positions as they are now and the binning of the last
     /// rebuild.
     ///
-    /// Neighbour rule: |x_ij| < `radius_scale` · max(h_i, h_j), with x_ij = x_i - x_j the
-    /// periodic minimum image. A particle is its own neighbour when `dst == src` (the PySPH
+    /// Neighbour rule: |x_ij| < `radius_scale` · max(h_i, h_j) (plus the
+    /// [`skin`](Self::set_skin), if any), with x_ij = x_i - x_j the periodic minimum image. A particle is its own neighbour when `dst == src` (the PySPH
     /// convention: the self-contribution W(0) is included). Rows are ordered by cell (linear
     /// index, ascending), then by index, the same for any number of threads. Built in parallel
     /// over destinations.
     ///
     /// The result is exact for the positions and smoothing lengths of the last rebuild, and
     /// still exact after each particle moved by at most half the excess of the cell side over
-    /// the support ([`cell_sides`](Self::cell_sides) - [`support`](Self::support)) on every
-    /// axis; beyond that, pairs can be missed: rebuild after the particles move.
+    /// the support and the skin (the [`cell_sides`](Self::cell_sides) less the
+    /// [`support`](Self::support) and the [`skin`](Self::skin)) on every axis; beyond that,
+    /// pairs can be missed: rebuild after the particles move.
     ///
     /// # Panics
     ///
@@ -74,13 +75,66 @@ impl<const D: usize> NeighbourSearch<D> {
             grid,
             radius_scale: self.radius_scale,
             src_h_max,
-            slack: (sides.min() - self.support).max(0.0) + 1e-9 * sides.min(),
+            skin: self.skin,
+            slack: (sides.min() - (self.support + self.skin)).max(0.0) + 1e-9 * sides.min(),
             in_box: d.cells.in_box && s.cells.in_box,
             src: &s,
         };
         list.fill(d.x.len(), |first, block| {
             let rows = first..(first + ROWS_PER_BLOCK).min(d.x.len());
             builder.fill(&d, rows, block);
+        });
+        Ok(())
+    }
+
+    /// The neighbours within the support now, from a list with a skin: row `i` of `list` gets
+    /// the entries of row `i` of `wide` that satisfy the rule of
+    /// [`neighbour_list`](Self::neighbour_list) without the skin (|x_ij| < `radius_scale` ·
+    /// max(h_i, h_j), same rounding), in the order of `wide`. When `wide` was built with a skin
+    /// and every particle has moved by less than half the skin since (h unchanged), that is
+    /// every neighbour. Much cheaper than a new list: it looks at the pairs of `wide` only, not
+    /// at every particle of the stencil's cells. In parallel over destinations.
+    ///
+    /// Fails when `dst` or `src` is not a set, or when `wide` has not one row per destination.
+    pub fn narrow_list_into(
+        &self,
+        particles: &Particles<D>,
+        dst: usize,
+        src: usize,
+        wide: &NeighbourList,
+        list: &mut NeighbourList,
+    ) -> Result<()> {
+        let point = |set: usize| -> Result<(&[Vector<D>], &[f64])> {
+            let p = particles.sets().get(set).ok_or_else(|| SphError::BadSetting {
+                what: "neighbour search".into(),
+                reason: format!("no particle set {set}: there are {}", particles.sets().len()),
+            })?;
+            Ok((p.vector(names::POSITION)?, p.scalar(names::SMOOTHING_LENGTH)?))
+        };
+        let ((xd, hd), (xs, hs)) = (point(dst)?, point(src)?);
+        if wide.len() != xd.len() {
+            return Err(SphError::BadSetting {
+                what: "narrowing a neighbour list".into(),
+                reason: format!("the list has {} rows for {} destinations", wide.len(), xd.len()),
+            });
+        }
+        let (rs, domain) = (self.radius_scale, &self.domain);
+        list.fill(xd.len(), |first, block| {
+            let mut found: Vec<u32> = Vec::new();
+            for i in first..(first + ROWS_PER_BLOCK).min(xd.len()) {
+                let row = wide.neighbours(i);
+                found.resize(found.len().max(row.len()), 0);
+                let (xi, si) = (xd[i], rs * hd[i]);
+                // Without branches on the outcome, as in a list build.
+                let mut n = 0;
+                for &j in row {
+                    let r2 = domain.min_image(xi - xs[j as usize]).norm_squared();
+                    let s = si.max(rs * hs[j as usize]);
+                    found[n] = j;
+                    n += usize::from(r2 < s * s);
+                }
+                block.push_row(&found[..n]);
+            }
         });
         Ok(())
     }
@@ -207,6 +261,8 @@ struct RowBuilder<'a, const D: usize> {
     radius_scale: f64,
     /// The largest smoothing length of the sources.
     src_h_max: f64,
+    /// The distance beyond the support that the rows reach.
+    skin: f64,
     /// How much farther than the support a stencil cell must be to be skipped: the excess of
     /// the cell side over the support (so particles that moved that little since binning are
     /// still found, as without skipping), plus a hair for rounding.
@@ -347,14 +403,16 @@ impl<const D: usize> RowBuilder<'_, D> {
         let rs = self.radius_scale;
         let si = rs * hi;
         // A cell farther than this holds no neighbour.
-        let reach = rs * hi.max(self.src_h_max) + self.slack;
+        let reach = rs * hi.max(self.src_h_max) + self.skin + self.slack;
         let reach2 = reach * reach;
         let (x, h) = (self.src.x, self.src.h);
-        // In or not: r² < (rs max(hi, hj))² = max(rs hi, rs hj)², the same rounding.
+        // In or not: r² < (rs max(hi, hj) + skin)², with max(rs hi, rs hj) the same rounding
+        // as rs max(hi, hj); adding a skin of 0 changes no bit.
+        let skin = self.skin;
         let within = |xj: &Vector<D>, hj: f64| {
             let d = xi - xj;
             let r2 = if IMAGES { self.domain.min_image(d) } else { d }.norm_squared();
-            let s = si.max(rs * hj);
+            let s = si.max(rs * hj) + skin;
             r2 < s * s
         };
         let mut n = 0;

@@ -15,3 +15,10 @@ pub use set::{ParticleSet, Tag, names};
 pub(crate) fn chunk_len(n: usize) -> usize {
     n.div_ceil(4 * rayon::current_num_threads()).clamp(1024, 16384)
 }
+
+/// Entries per rayon task, at least, in a pass that does a few operations per entry (the
+/// integrator's updates, the wrap of positions, the checks for non-finite values). Waking a
+/// sleeping worker costs 10 to 45 µs on a shared two-core machine (an empty parallel pass over
+/// 10^4 entries: 1.7 µs on one thread, 10-45 µs on two after 50-200 µs of serial work, by a
+/// micro-benchmark), which is more than such a pass over 65536 entries takes on one thread.
+pub(crate) const CHEAP_PER_TASK: usize = 1 << 16;

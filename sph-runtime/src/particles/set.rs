@@ -211,6 +211,41 @@ impl<const D: usize> ParticleSet<D> {
         Ok(K::column_mut(&mut self.columns[index].data).expect("kind checked").as_mut_slice())
     }
 
+    /// Takes a property's storage out of the set, leaving it empty (of the same kind) until
+    /// [`put_back`](Self::put_back): to write one column while reading the others.
+    pub(crate) fn take(&mut self, name: &str) -> Result<PropertyData<D>> {
+        let Some(column) = self.columns.iter_mut().find(|c| c.name == name) else {
+            return Err(self.missing(name));
+        };
+        let empty = PropertyData::zeros(column.data.kind(), 0);
+        Ok(std::mem::replace(&mut column.data, empty))
+    }
+
+    /// Swaps the values of two properties of the same kind (no copy).
+    pub(crate) fn swap_properties(&mut self, a: &str, b: &str) -> Result<()> {
+        let (Some(i), Some(j)) =
+            (self.columns.iter().position(|c| c.name == a), self.columns.iter().position(|c| c.name == b))
+        else {
+            return Err(self.missing(if self.has(a) { b } else { a }));
+        };
+        let (kind_a, kind_b) = (self.columns[i].data.kind(), self.columns[j].data.kind());
+        if kind_a != kind_b {
+            return Err(self.wrong_kind(b, kind_a, kind_b));
+        }
+        if i != j {
+            let (low, high) = self.columns.split_at_mut(i.max(j));
+            std::mem::swap(&mut low[i.min(j)].data, &mut high[0].data);
+        }
+        Ok(())
+    }
+
+    /// Puts back what [`take`](Self::take) took out of property `name`.
+    pub(crate) fn put_back(&mut self, name: &str, data: PropertyData<D>) {
+        let column = self.columns.iter_mut().find(|c| c.name == name).expect("a property taken is still there");
+        debug_assert_eq!(data.len(), self.tags.len());
+        column.data = data;
+    }
+
     /// A scalar property.
     pub fn scalar(&self, name: &str) -> Result<&[f64]> {
         self.get::<ScalarKind>(name)

@@ -4,12 +4,16 @@
 mod health;
 mod scheme;
 mod time_step;
+mod timings;
 
 pub use health::{check_finite, check_motion};
 pub use scheme::Scheme;
 pub use time_step::TimeStep;
+pub use timings::{CHECKS, INTEGRATOR, NEIGHBOURS, Timings};
 
-use crate::dsl::System;
+use std::time::{Duration, Instant};
+
+use crate::dsl::{Stage, System};
 use crate::error::Result;
 
 /// A scheme advancing a system in time.
@@ -21,6 +25,9 @@ pub struct Solver<const D: usize> {
     count: u64,
     dt: f64,
     rates_ready: bool,
+    timings: Timings,
+    /// The total of `timings` after the last step.
+    last_total: Duration,
 }
 
 impl<const D: usize> Solver<D> {
@@ -37,7 +44,16 @@ impl<const D: usize> Solver<D> {
     }
 
     fn start(system: System<D>, scheme: Scheme<D>, t: f64, count: u64, rates_ready: bool) -> Result<Self> {
-        let mut solver = Solver { system, scheme, t, count, dt: 0.0, rates_ready };
+        let mut solver = Solver {
+            system,
+            scheme,
+            t,
+            count,
+            dt: 0.0,
+            rates_ready,
+            timings: Timings::default(),
+            last_total: Duration::ZERO,
+        };
         solver.scheme.check(&mut solver.system)?;
         Ok(solver)
     }
@@ -62,30 +78,66 @@ impl<const D: usize> Solver<D> {
         &self.scheme
     }
 
+    /// Where the wall time of the steps so far went: each stage's own time (without the
+    /// neighbour search it triggered), the neighbour search, the integrator (with the time
+    /// step rule) and the checks.
+    pub fn timings(&self) -> &Timings {
+        &self.timings
+    }
+
     /// One step, of at most `max_dt`; returns the step taken.
     pub fn step(&mut self, max_dt: f64) -> Result<f64> {
-        let Solver { system, scheme, t, .. } = self;
+        let started = Instant::now();
+        let Solver { system, scheme, t, timings, .. } = self;
         if !self.rates_ready && scheme.integrator.needs_initial_rates() {
-            scheme.evaluate(system, *t)?;
+            for stage in &mut scheme.stages {
+                run_timed(stage.as_mut(), system, *t, 0.0, timings)?;
+            }
         }
         self.rates_ready = true;
         let dt = scheme.time_step.dt(system)?.min(max_dt);
         let (stages, integrator) = (&mut scheme.stages, &scheme.integrator);
         let mut evaluate = |system: &mut System<D>, t: f64| -> Result<()> {
             for stage in stages.iter_mut() {
-                stage.run(system, t, dt)?;
+                run_timed(stage.as_mut(), system, t, dt, timings)?;
             }
             Ok(())
         };
         integrator.step(system, *t, dt, &mut evaluate)?;
         for stage in &mut scheme.post_step {
-            stage.run(system, *t + dt, dt)?;
+            run_timed(stage.as_mut(), system, *t + dt, dt, timings)?;
         }
+        // What the stages and the search did not take is the integrator's.
+        let integrated = started.elapsed();
+        let evaluated = timings.total();
         self.t += dt;
         self.count += 1;
         self.dt = dt;
+        let checking = Instant::now();
         check_finite(&self.system, self.count, self.t)?;
         check_motion(&self.system, self.count, self.t, dt)?;
+        let timings = &mut self.timings;
+        timings.add(CHECKS, checking.elapsed());
+        let before = evaluated.saturating_sub(self.last_total);
+        timings.add(INTEGRATOR, integrated.saturating_sub(before));
+        self.last_total = timings.total();
         Ok(dt)
     }
+}
+
+/// Runs a stage, booking its own time and the neighbour search it triggered apart.
+fn run_timed<const D: usize>(
+    stage: &mut dyn Stage<D>,
+    system: &mut System<D>,
+    t: f64,
+    dt: f64,
+    timings: &mut Timings,
+) -> Result<()> {
+    let started = Instant::now();
+    let done = stage.run(system, t, dt);
+    let spent = started.elapsed();
+    let search: Duration = system.take_neighbour_time();
+    timings.add(stage.name(), spent.saturating_sub(search));
+    timings.add(NEIGHBOURS, search);
+    done
 }

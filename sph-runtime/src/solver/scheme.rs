@@ -1,9 +1,10 @@
 //! A scheme: the ordered stages that compute the rates, the integrator that uses them and the
 //! time-step rule.
 
-use crate::dsl::{Stage, System};
-use crate::error::Result;
+use crate::dsl::{Side, Stage, System};
+use crate::error::{Result, SphError};
 use crate::integrator::Integrator;
+use crate::particles::names;
 
 use super::time_step::TimeStep;
 
@@ -27,9 +28,38 @@ impl<const D: usize> Scheme<D> {
         Scheme { name: name.into(), stages, integrator, time_step, post_step: Vec::new() }
     }
 
-    /// Checks every stage against the particle sets.
+    /// Checks every stage against the particle sets, and, when the system keeps neighbour
+    /// lists with a skin, that nothing changes the smoothing lengths (the lists would miss
+    /// pairs when h grows).
     pub fn check(&self, system: &mut System<D>) -> Result<()> {
-        self.stages.iter().chain(&self.post_step).try_for_each(|s| s.check(system))
+        self.stages.iter().chain(&self.post_step).try_for_each(|s| s.check(system))?;
+        if system.neighbour_skin() > 0.0 {
+            self.check_constant_h()?;
+        }
+        Ok(())
+    }
+
+    /// Fails when a stage or the integrator writes the smoothing length.
+    fn check_constant_h(&self) -> Result<()> {
+        let h = names::SMOOTHING_LENGTH;
+        let fail = |who: String| SphError::BadSetting {
+            what: format!("scheme `{}` with a neighbour skin", self.name),
+            reason: format!(
+                "{who} changes the smoothing length `{h}`, and neighbour lists kept over several \
+                 steps need it constant: run without a skin (skin 0)"
+            ),
+        };
+        for stage in self.stages.iter().chain(&self.post_step) {
+            for equation in stage.describe() {
+                if equation.access.iter().any(|a| a.write && a.side == Side::Dst && a.property == h) {
+                    return Err(fail(format!("`{}` of group `{}`", equation.name, stage.name())));
+                }
+            }
+        }
+        if let Some(v) = self.integrator.variables().iter().find(|v| v.state == h) {
+            return Err(fail(format!("the integrator (variable `{}` of set `{}`)", v.state, v.set)));
+        }
+        Ok(())
     }
 
     /// Runs every stage once: the rates at time `t`.

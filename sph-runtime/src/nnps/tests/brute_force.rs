@@ -111,3 +111,52 @@ fn fluid_above_a_wall() {
     let points = random_points(30, lo, hi, 0.2, &mut rng);
     check_points(&search, &p, 1, &points, &vec![0.05; 30]);
 }
+
+#[test]
+fn lists_with_a_skin_reach_the_skin_farther() {
+    let mut rng = rng(21);
+    // 2D periodic with variable h, and 3D periodic in two axes (where stencil cells are skipped).
+    let dom = domain([0.0, 0.0], [1.0, 0.8], [true; 2]);
+    let mut p = particles(vec![random_set("fluid", 1500, [0.0, 0.0], [1.0, 0.8], (0.01, 0.03), &mut rng)]);
+    let mut search = NeighbourSearch::new(dom, 3.0).unwrap();
+    assert!(search.set_skin(-0.1).is_err() && search.set_skin(f64::NAN).is_err());
+    search.set_skin(0.02).unwrap();
+    search.rebuild(&mut p).unwrap();
+    assert!(search.cell_sides().unwrap().min() >= 0.09 + 0.02);
+    check_all_pairs(&search, &p);
+
+    let dom = domain([0.0, 0.0, 0.0], [1.0, 0.7, 0.6], [true, true, false]);
+    let mut p = particles(vec![random_set("fluid", 2500, [0.0; 3], [1.0, 0.7, 0.6], (0.03, 0.05), &mut rng)]);
+    let mut search = NeighbourSearch::new(dom, 2.0).unwrap();
+    search.set_skin(0.015).unwrap();
+    search.rebuild(&mut p).unwrap();
+    check_all_pairs(&search, &p);
+}
+
+#[test]
+fn a_list_with_a_skin_keeps_every_pair_after_moves_under_half_the_skin() {
+    let mut rng = rng(22);
+    let (lo, hi) = ([0.0, 0.0, 0.0], [1.0, 1.0, 1.0]);
+    let dom = domain(lo, hi, [true; 3]);
+    let mut p = particles(vec![random_set("fluid", 3000, lo, hi, (0.04, 0.04), &mut rng)]);
+    let mut search = NeighbourSearch::new(dom.clone(), 2.0).unwrap();
+    let skin = 0.02;
+    search.set_skin(skin).unwrap();
+    search.rebuild(&mut p).unwrap();
+    let list = search.neighbour_list(&p, 0, 0);
+    // Every particle moves by just under half the skin, in a random direction, across the
+    // periodic boundaries too.
+    for x in p.sets_mut()[0].vector_mut("x").unwrap() {
+        let step = Vector::<3>::from_fn(|_, _| rng.random_range(-1.0..1.0));
+        *x = dom.wrap(*x + step * (0.4999 * skin / step.norm()));
+    }
+    let now = brute_force(&dom, 2.0, &p.sets()[0], &p.sets()[0]);
+    let mut pairs = 0;
+    for (i, want) in now.iter().enumerate() {
+        let row = list.neighbours(i);
+        assert!(want.iter().all(|j| row.contains(j)), "particle {i} lost a neighbour");
+        pairs += want.len();
+    }
+    // The skin holds pairs beyond the support too.
+    assert!(list.pairs() > pairs);
+}

@@ -66,6 +66,17 @@ pub(super) fn brute_force<const D: usize>(
     dst: &ParticleSet<D>,
     src: &ParticleSet<D>,
 ) -> Vec<Vec<u32>> {
+    brute_force_with_skin(domain, radius_scale, 0.0, dst, src)
+}
+
+/// [`brute_force`] with the rule |x_ij| < radius_scale · max(h_i, h_j) + `skin`.
+pub(super) fn brute_force_with_skin<const D: usize>(
+    domain: &Domain<D>,
+    radius_scale: f64,
+    skin: f64,
+    dst: &ParticleSet<D>,
+    src: &ParticleSet<D>,
+) -> Vec<Vec<u32>> {
     let (xd, hd) = (dst.vector("x").unwrap(), dst.scalar("h").unwrap());
     let (xs, hs) = (src.vector("x").unwrap(), src.scalar("h").unwrap());
     (0..xd.len())
@@ -73,7 +84,7 @@ pub(super) fn brute_force<const D: usize>(
             (0..xs.len())
                 .filter(|&j| {
                     let r2 = domain.min_image(xd[i] - xs[j]).norm_squared();
-                    let s = radius_scale * hd[i].max(hs[j]);
+                    let s = radius_scale * hd[i].max(hs[j]) + skin;
                     r2 < s * s
                 })
                 .map(|j| j as u32)
@@ -92,7 +103,7 @@ pub(super) fn assert_matches_brute_force<const D: usize>(
     list: &NeighbourList,
 ) {
     let sets = p.sets();
-    let expected = brute_force(search.domain(), search.radius_scale(), &sets[dst], &sets[src]);
+    let expected = brute_force_with_skin(search.domain(), search.radius_scale(), search.skin(), &sets[dst], &sets[src]);
     assert_eq!(list.len(), expected.len());
     let cells = search.cells_of(src).unwrap();
     let mut pairs = 0;

@@ -1,6 +1,6 @@
 use sph_runtime::prelude::*;
 
-use crate::pair_terms::volume_factor;
+use crate::pair_terms::{density_weighted_mean, volume_factor};
 
 /// The EDAC momentum pressure gradient with the transport velocity (Ramachandran & Puri
 /// 2019, doi:10.1016/j.compfluid.2018.11.023; PySPH's `edac.MomentumEquationPressureGradient`):
@@ -53,7 +53,7 @@ impl EdacPressureGradient {
         s_V: f64,
         dwij: Vector<D>,
     ) {
-        let pij = (s_rho * (d_p - d_pavg) + d_rho * (s_p - d_pavg)) / (d_rho + s_rho);
+        let pij = density_weighted_mean(d_rho, s_rho, d_p - d_pavg, s_p - d_pavg);
         let volumes = volume_factor(d_V, s_V, d_m);
         *d_acc -= dwij * (volumes * pij);
         *d_acchat -= dwij * (volumes * self.pb);

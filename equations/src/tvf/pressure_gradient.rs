@@ -1,6 +1,6 @@
 use sph_runtime::prelude::*;
 
-use crate::pair_terms::volume_factor;
+use crate::pair_terms::{density_weighted_mean, volume_factor};
 
 /// The transport-velocity pressure gradient, survey eq. (2.18) (Adami, Hu & Adams 2013,
 /// doi:10.1016/j.jcp.2013.01.043, eqs. 7, 8 and 13 as PySPH's
@@ -54,7 +54,7 @@ impl TvfPressureGradient {
         s_V: f64,
         dwij: Vector<D>,
     ) {
-        let pij = (s_rho * d_p + d_rho * s_p) / (d_rho + s_rho);
+        let pij = density_weighted_mean(d_rho, s_rho, d_p, s_p);
         let volumes = volume_factor(d_V, s_V, d_m);
         *d_acc -= dwij * (volumes * pij);
         *d_acchat -= dwij * (volumes * self.pb);

@@ -60,6 +60,11 @@ where
     set.put_back(out, target);
 }
 
+/// Particles per task of [`combine_all`], at least: its pass does several updates per
+/// particle, so it is worth splitting over threads from a few thousand particles on (at 10^4
+/// particles and 2 threads it took 0.27 ms per step on one thread).
+const PARTICLES_PER_TASK: usize = 2048;
+
 /// One update of a set's properties, `out = a + Σ c_k · b_k` (a copy without terms).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Combination {
@@ -95,29 +100,78 @@ pub fn combine_all<const D: usize>(set: &mut ParticleSet<D>, combinations: &[Com
     }
     let columns = Columns(columns);
     let n = set.len();
-    (0..n).into_par_iter().with_min_len(CHEAP_PER_TASK / combinations.len().max(1)).for_each(|i| {
-        // SAFETY: every column has `n` entries and stays in place during the pass; index i is
-        // read and written by this task only, and each entry is read before it is written.
+    let chunks = n.div_ceil(CHUNK);
+    (0..chunks).into_par_iter().with_min_len(PARTICLES_PER_TASK / CHUNK).for_each(|k| {
+        let chunk = k * CHUNK..((k + 1) * CHUNK).min(n);
+        // Combination after combination over the chunk: particle i of a combination reads
+        // what those before it wrote at i, as element by element.
         for (out, a, terms) in columns.get() {
-            macro_rules! update {
-                ($variant:ident, $o:expr, $a:expr) => {{
-                    let mut value = unsafe { $a.add(i).read() };
-                    for (c, b) in terms {
-                        let Column::$variant(b) = b else { unreachable!("kinds were checked") };
-                        value += unsafe { b.add(i).read() } * *c;
-                    }
-                    unsafe { $o.add(i).write(value) }
-                }};
-            }
-            match (out, a) {
-                (Column::Scalar(o), Column::Scalar(a)) => update!(Scalar, o, a),
-                (Column::Vector(o), Column::Vector(a)) => update!(Vector, o, a),
-                (Column::Tensor(o), Column::Tensor(a)) => update!(Tensor, o, a),
-                _ => unreachable!("kinds were checked"),
+            // SAFETY: every column has `n` entries and stays in place during the pass; the
+            // chunk is read and written by this task only; each entry is read before the
+            // output entry of the same index is written.
+            unsafe {
+                match (out, a) {
+                    (Column::Scalar(o), Column::Scalar(a)) => update(*o, *a, terms, chunk.clone(), |c| match c {
+                        Column::Scalar(b) => *b,
+                        _ => unreachable!("kinds were checked"),
+                    }),
+                    (Column::Vector(o), Column::Vector(a)) => update(*o, *a, terms, chunk.clone(), |c| match c {
+                        Column::Vector(b) => *b,
+                        _ => unreachable!("kinds were checked"),
+                    }),
+                    (Column::Tensor(o), Column::Tensor(a)) => update(*o, *a, terms, chunk.clone(), |c| match c {
+                        Column::Tensor(b) => *b,
+                        _ => unreachable!("kinds were checked"),
+                    }),
+                    _ => unreachable!("kinds were checked"),
+                }
             }
         }
     });
     Ok(())
+}
+
+/// Particles of one chunk of [`combine_all`]: a combination is applied to a chunk at a time,
+/// in a loop the compiler can vectorise.
+const CHUNK: usize = 512;
+
+/// `out[i] = a[i] + Σ c_k · b_k[i]` for `i` in `chunk`, the terms' columns given by `column`.
+///
+/// # Safety
+/// Every column has the entries of `chunk`, no other thread touches them, and `out` may be
+/// `a` or a term's column only where each entry is read before it is written.
+#[inline(always)]
+unsafe fn update<T: Copy + AddAssign + Mul<f64, Output = T>, const D: usize>(
+    out: *mut T,
+    a: *mut T,
+    terms: &[(f64, Column<D>)],
+    chunk: std::ops::Range<usize>,
+    column: impl Fn(&Column<D>) -> *mut T,
+) {
+    unsafe {
+        match terms {
+            // A copy and an update by one term, the integrators' usual steps, as plain loops.
+            [] => chunk.for_each(|i| out.add(i).write(a.add(i).read())),
+            [(c, b)] => {
+                let b = column(b);
+                chunk.for_each(|i| {
+                    let mut value = a.add(i).read();
+                    value += b.add(i).read() * *c;
+                    out.add(i).write(value);
+                })
+            }
+            _ => {
+                let terms: Vec<(f64, *mut T)> = terms.iter().map(|(c, b)| (*c, column(b))).collect();
+                chunk.for_each(|i| {
+                    let mut value = a.add(i).read();
+                    for (c, b) in &terms {
+                        value += b.add(i).read() * *c;
+                    }
+                    out.add(i).write(value);
+                })
+            }
+        }
+    }
 }
 
 /// A column of some kind, by its first entry.

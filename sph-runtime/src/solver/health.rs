@@ -39,16 +39,22 @@ pub fn check_motion<const D: usize>(system: &System<D>, step: u64, t: f64, dt: f
 /// when there is one.
 pub fn check_finite<const D: usize>(system: &System<D>, step: u64, t: f64) -> Result<()> {
     for set in system.particles().sets() {
+        let columns = set.properties().map(|(p, _)| set.data(p)).collect::<Result<Vec<_>>>()?;
+        // One parallel pass over chunks of particles for all columns together.
+        let n = set.len();
+        let finite = (0..n.div_ceil(PARTICLES_PER_TASK)).into_par_iter().all(|k| {
+            let chunk = k * PARTICLES_PER_TASK..((k + 1) * PARTICLES_PER_TASK).min(n);
+            columns.iter().all(|data| match data {
+                PropertyData::Scalar(v) => all_finite(&v[chunk.clone()], std::slice::from_ref),
+                PropertyData::Vector(v) => all_finite(&v[chunk.clone()], |x| x.as_slice()),
+                PropertyData::Tensor(v) => all_finite(&v[chunk.clone()], |x| x.as_slice()),
+            })
+        });
+        if finite {
+            continue;
+        }
         for (property, _) in set.properties() {
             let data = set.data(property)?;
-            let finite = match data {
-                PropertyData::Scalar(v) => all_finite(v, |x| std::slice::from_ref(x)),
-                PropertyData::Vector(v) => all_finite(v, |x| x.as_slice()),
-                PropertyData::Tensor(v) => all_finite(v, |x| x.as_slice()),
-            };
-            if finite {
-                continue;
-            }
             let bad = match data {
                 PropertyData::Scalar(v) => v.iter().position(|x| !x.is_finite()).map(|i| (i, v[i])),
                 PropertyData::Vector(v) => first_bad(v.iter().map(|x| x.as_slice())),
@@ -69,12 +75,13 @@ pub fn check_finite<const D: usize>(system: &System<D>, step: u64, t: f64) -> Re
     Ok(())
 }
 
-/// True when every component of every value is finite; in parallel, and without an early
-/// exit inside a task so that the test vectorises.
-fn all_finite<T: Sync>(values: &[T], components: impl Fn(&T) -> &[f64] + Sync) -> bool {
-    values
-        .par_chunks(CHEAP_PER_TASK)
-        .all(|c| c.iter().fold(true, |ok, x| components(x).iter().fold(ok, |ok, x| ok & x.is_finite())))
+/// Particles per task of the finite check: every column of 2048 particles, some 50 kB.
+const PARTICLES_PER_TASK: usize = 2048;
+
+/// True when every component of every value is finite; without an early exit, so that the
+/// test vectorises.
+fn all_finite<T>(values: &[T], components: impl Fn(&T) -> &[f64]) -> bool {
+    values.iter().fold(true, |ok, x| components(x).iter().fold(ok, |ok, x| ok & x.is_finite()))
 }
 
 fn first_bad<'a>(values: impl Iterator<Item = &'a [f64]>) -> Option<(usize, f64)> {

@@ -16,7 +16,9 @@
 //! After the criterion groups of each size, a paired check alternates 1 and 2 threads seven
 //! times on each task and prints the best time of each and their ratio, the 2-thread
 //! speed-up: on a machine shared with other jobs the best of interleaved runs is the fairest
-//! ratio.
+//! ratio. First of all, the bench prints how long a sleeping worker thread takes to start on
+//! new work (`wake latency`), which bounds the speed-up of passes that take only tens of
+//! microseconds.
 //!
 //! `cargo bench -p sph-runtime --bench nnps` (`-- nnps_3d` for the 3D sizes only). Under `cargo test` (no `--bench` argument) only
 //! the 10^4 cases run, once each, and the paired check once.
@@ -229,7 +231,58 @@ fn bench_dimension<const D: usize>(c: &mut Criterion) {
     }
 }
 
+/// Spins for `d` (serial work that does not sleep).
+fn spin(d: Duration) {
+    let start = Instant::now();
+    while start.elapsed() < d {
+        std::hint::spin_loop();
+    }
+}
+
+/// How long the second worker of a 2-thread pool takes to start on new work, after `gap` of
+/// serial work on the first (after 1 ms it is asleep): the time from a `join` whose first half
+/// spins 50 µs to the start of the second half on the other thread, and how often the first
+/// thread ran both halves because the other had not started within the 50 µs. The rebuild's
+/// parallel passes at 10^4 particles are 5-30 µs each, so this latency bounds its speed-up.
+fn wake_latency() {
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+    let trials = if full_run() { 400 } else { 10 };
+    for gap in [Duration::ZERO, Duration::from_micros(30), Duration::from_millis(1)] {
+        let (mut latencies, mut missed) = (Vec::with_capacity(trials), 0);
+        pool.install(|| {
+            for _ in 0..trials {
+                spin(gap);
+                let (me, start) = (rayon::current_thread_index(), Instant::now());
+                let (_, (other, latency)) = rayon::join(
+                    || spin(Duration::from_micros(50)),
+                    || (rayon::current_thread_index(), start.elapsed()),
+                );
+                if other == me {
+                    missed += 1;
+                } else {
+                    latencies.push(latency);
+                }
+            }
+        });
+        latencies.sort();
+        let quantile = |q: f64| {
+            latencies
+                .get(((latencies.len().max(1) - 1) as f64 * q) as usize)
+                .map_or(f64::NAN, |d| d.as_secs_f64() * 1e6)
+        };
+        println!(
+            "wake latency after {:.0} µs of serial work: median {:.1} µs, 90th percentile {:.1} µs, missed {missed}/{trials}",
+            gap.as_secs_f64() * 1e6,
+            quantile(0.5),
+            quantile(0.9)
+        );
+    }
+}
+
 fn benches(c: &mut Criterion) {
+    if selected("wake") {
+        wake_latency();
+    }
     bench_dimension::<2>(c);
     bench_dimension::<3>(c);
 }

@@ -7,14 +7,16 @@ use rayon::prelude::*;
 
 use super::domain::Domain;
 use super::grid::{Grid, Misplaced};
-use crate::particles::{ParticleSet, chunk_len};
+use crate::particles::ParticleSet;
 use crate::types::Vector;
 
 /// The fewest particles in a part of the counting sort (see [`part_len`]).
 const MIN_PART_LEN: usize = 2048;
 
-/// Cells per rayon task when the parts' histograms are summed into cell starts.
-const CELL_BLOCK: usize = 1 << 14;
+/// Cells per rayon task when the parts' histograms are summed into cell starts: small enough
+/// that the 10^4 cells of 10^5 particles in 2D make a few tasks (a serial sum of those took
+/// 40 µs).
+const CELL_BLOCK: usize = 1 << 12;
 
 /// One particle set binned into the grid.
 #[derive(Debug, Clone, Default)]
@@ -23,8 +25,10 @@ pub(crate) struct SetCells {
     pub(crate) cell: Vec<u32>,
     /// The particles of cell `c` are `sorted[start[c]..start[c + 1]]`; `cells + 1` entries.
     pub(crate) start: Vec<u32>,
-    /// Particle indices ordered by cell, by index within a cell (the counting sort is stable);
-    /// empty when the particles are in cell order, since then they are `0..len` themselves.
+    /// Particle indices ordered by cell, by index within a cell (the counting sort is stable).
+    /// Meaningful only when the particles are not in cell order (then they would be `0..len`
+    /// themselves); otherwise it holds what an earlier rebuild left, its memory kept so that
+    /// the scatter, which writes every slot, needs no clearing.
     pub(crate) sorted: Vec<u32>,
     /// The largest smoothing length of the set at binning.
     pub(crate) h_max: f64,
@@ -37,6 +41,9 @@ pub(crate) struct SetCells {
     /// For each part of the counting sort in turn, one entry per cell: its histogram, then its
     /// write cursors. Kept to reuse the allocation.
     counts: Vec<u32>,
+    /// The cells in the new order while a reordering gathers them. Kept to reuse the
+    /// allocation.
+    new_cell: Vec<u32>,
 }
 
 /// A block of cells as [`SetCells::count_starts`] fills it.
@@ -104,9 +111,7 @@ impl SetCells {
         self.in_box = parts.iter().all(|p| p.in_box);
         self.in_order = parts.iter().all(|p| p.ascending) && parts.windows(2).all(|pair| pair[0].last <= pair[1].first);
         self.count_starts(cells, n);
-        if self.in_order {
-            self.sorted.clear();
-        } else {
+        if !self.in_order {
             self.sorted.resize(n, 0);
             self.scatter(cells, part_len);
         }
@@ -159,14 +164,22 @@ impl SetCells {
         let slots = Slots::new(&mut self.sorted);
         self.cell.par_chunks(part_len).zip(self.counts.par_chunks_mut(cells)).enumerate().for_each(
             |(p, (cell, cursors))| {
+                // Particles come in runs of one cell: the run's cursor stays in a register, and
+                // goes back to memory only when the cell changes.
+                let Some(&first) = cell.first() else { return };
+                let (mut run_cell, mut cursor) = (first, cursors[first as usize]);
                 for (k, &c) in cell.iter().enumerate() {
-                    let cursor = &mut cursors[c as usize];
+                    if c != run_cell {
+                        cursors[run_cell as usize] = cursor;
+                        (run_cell, cursor) = (c, cursors[c as usize]);
+                    }
                     // SAFETY: the cursors of part p in cell c run over the slots
                     // `start[c] + (particles of c in the parts before p)` onwards, one per
                     // particle of c in part p, so no slot is written by two parts or twice.
-                    unsafe { slots.write(*cursor as usize, (p * part_len + k) as u32) };
-                    *cursor += 1;
+                    unsafe { slots.write(cursor as usize, (p * part_len + k) as u32) };
+                    cursor += 1;
                 }
+                cursors[run_cell as usize] = cursor;
             },
         );
     }
@@ -175,28 +188,11 @@ impl SetCells {
     /// the `k`-th in cell order: the set's properties are gathered by `sorted` while the cells
     /// of the new order are filled in, in parallel over chunks of particles.
     pub(crate) fn reorder<const D: usize>(&mut self, set: &mut ParticleSet<D>) {
-        let (cell, start, sorted) = (&mut self.cell, &self.start, &self.sorted);
-        rayon::join(|| set.reorder(sorted), || fill_cells(cell, start));
-        self.sorted.clear();
+        self.new_cell.resize(self.cell.len(), 0);
+        set.reorder_with(&self.sorted, Some((&self.cell, &mut self.new_cell)));
+        std::mem::swap(&mut self.cell, &mut self.new_cell);
         self.in_order = true;
     }
-}
-
-/// Gives `cell[k]` the cell `c` with `start[c] <= k < start[c + 1]` for every particle `k` of a
-/// set in cell order, in parallel over chunks, each finding the cell of its first particle.
-fn fill_cells(cell: &mut [u32], start: &[u32]) {
-    let len = chunk_len(cell.len());
-    cell.par_chunks_mut(len).enumerate().for_each(|(chunk, cell)| {
-        let first = chunk * len;
-        // The cell holding particle `first`: the last to start at or before it.
-        let mut c = start.partition_point(|&s| s as usize <= first) - 1;
-        for (k, cell) in cell.iter_mut().enumerate() {
-            while start[c + 1] as usize <= first + k {
-                c += 1;
-            }
-            *cell = c as u32;
-        }
-    });
 }
 
 /// The particles per part of the counting sort of `n` particles into `cells` cells: one part
@@ -293,7 +289,6 @@ mod tests {
         set.set_vector("x", x.clone()).unwrap();
         cells.reorder(&mut set);
         assert!(cells.in_order);
-        assert!(cells.sorted.is_empty());
         assert_eq!(cells.cell, vec![0, 0, 0, 2, 3, 3, 3]);
         let reordered: Vec<f64> = set.vector("x").unwrap().iter().map(|x| x[0]).collect();
         assert_eq!(reordered, vec![0.1, 0.7, 4.2, 2.2, 3.5, 3.1, -0.5]);
@@ -309,7 +304,7 @@ mod tests {
     }
 
     /// Bins `x` on a pool of `threads` threads (so into as many parts), giving the cells,
-    /// starts, sorted indices and whether the set was found in order.
+    /// starts, sorted indices (none when in order) and whether the set was found in order.
     fn bin_on(
         threads: usize,
         grid: &Grid<2>,
@@ -320,7 +315,8 @@ mod tests {
         pool.install(|| {
             let mut cells = SetCells::default();
             cells.bin(grid, dom, x).unwrap();
-            (cells.cell, cells.start, cells.sorted, cells.in_order)
+            let sorted = if cells.in_order { Vec::new() } else { cells.sorted };
+            (cells.cell, cells.start, sorted, cells.in_order)
         })
     }
 

@@ -45,7 +45,8 @@ pub(crate) fn largest_h<const D: usize>(set: &ParticleSet<D>) -> Result<f64> {
             let (mut valid, mut largest) = (true, [0.0f64; 8]);
             for h in h.chunks(8) {
                 for (largest, &h) in largest.iter_mut().zip(h) {
-                    valid &= h > 0.0 && h < f64::INFINITY;
+                    // `&`, not `&&`: no branch, so the loop vectorises.
+                    valid &= (h > 0.0) & (h < f64::INFINITY);
                     *largest = if h > *largest { h } else { *largest };
                 }
             }

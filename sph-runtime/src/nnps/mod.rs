@@ -12,9 +12,11 @@
 //! [`NeighbourSearch::rebuild`] bins every set with a stable counting sort, in parallel over
 //! parts of the set (one per thread): each part bins its particles and counts them per cell,
 //! the counts are summed into cell starts and each part's cursors, and each part writes its
-//! particles to the slots its cursors give. That is linear in particles plus cells times parts,
-//! and the result is the serial sort's for any number of parts. It then reorders each set by
-//! cell, all properties together, gathering them in parallel into spare buffers that the set
+//! particles to the slots its cursors give (a run of particles in one cell keeps its cursor in
+//! a register). That is linear in particles plus cells times parts, and the result is the
+//! serial sort's for any number of parts. It then reorders each set by cell, all properties
+//! and the particles' cells together, gathering them in parallel in short tasks (16 per
+//! thread, so that a worker that wakes late still finds work) into spare buffers that the set
 //! keeps and swapping them in (so a rebuild allocates nothing), so that the particles of one
 //! cell, and of one row of cells, sit next to each other in memory. A set found already in cell
 //! order (a wall that does not move) is neither sorted nor reordered. The cell order is the

@@ -16,6 +16,15 @@ pub(crate) fn chunk_len(n: usize) -> usize {
     n.div_ceil(4 * rayon::current_num_threads()).clamp(1024, 16384)
 }
 
+/// Particles per rayon task of a reordering: about sixteen tasks per thread, between 1024 and
+/// 4096 particles. A task gathers every property of its particles (some 100 bytes each), so
+/// it takes 10-40 µs; with fewer, longer tasks the thread that finishes first waits on the
+/// other for up to a task, and a worker that wakes late (10-80 µs here) finds no task left.
+/// Only the split of the work depends on the number of threads, never a result.
+pub(crate) fn reorder_chunk_len(n: usize) -> usize {
+    n.div_ceil(16 * rayon::current_num_threads()).clamp(1024, 4096)
+}
+
 /// Entries per rayon task, at least, in a pass that does a few operations per entry (the
 /// integrator's updates, the wrap of positions, the checks for non-finite values). Waking a
 /// sleeping worker costs 10 to 45 µs on a shared two-core machine (an empty parallel pass over

@@ -7,6 +7,7 @@ use std::ops::Range;
 use rayon::prelude::*;
 
 use super::property::{ChunkMut, Index, Kind, PropertyData, PropertyKind, ScalarKind, TensorKind, VectorKind, gather};
+use super::reorder_chunk_len;
 use crate::error::{Result, SphError};
 use crate::types::{Tensor, Vector};
 
@@ -89,12 +90,14 @@ impl<const D: usize> fmt::Debug for Spare<D> {
 }
 
 /// The share of a reordering that one task does: new particles `k..k + order.len()` of every
-/// column and of the tags, from the old particles `order`.
+/// column, of the tags and of the caller's extra column, from the old particles `order`.
 struct GatherTask<'a, I, const D: usize> {
     order: &'a [I],
     tags: &'a mut [Tag],
     /// The chunk of each spare column, in the order of the columns.
     columns: Vec<ChunkMut<'a, D>>,
+    /// The chunk of the extra column's new order, if there is one.
+    extra: Option<&'a mut [u32]>,
 }
 
 /// A set of particles (`fluid`, `wall`, ...) in `D` dimensions: named scalar, vector and tensor
@@ -387,15 +390,33 @@ impl<const D: usize> ParticleSet<D> {
     /// [`permute`](Self::permute) by an order known to be a permutation of `0..len` (the
     /// neighbour search's counting sort): not checked, except that every index is in range.
     pub(crate) fn reorder<I: Index>(&mut self, order: &[I]) {
+        self.reorder_with(order, None);
+    }
+
+    /// [`reorder`](Self::reorder), gathering in the same pass a column the caller keeps for
+    /// the set: `extra = (old, new)` gives `new[k] = old[order[k]]` (the neighbour search's
+    /// cell of each particle), so that the particles are read once for all.
+    pub(crate) fn reorder_with<I: Index>(&mut self, order: &[I], extra: Option<(&[u32], &mut [u32])>) {
         assert_eq!(order.len(), self.len(), "one index per particle");
+        if let Some((old, new)) = &extra {
+            assert!(old.len() == self.len() && new.len() == self.len(), "one extra entry per particle");
+        }
+        let (old_extra, new_extra) = extra.unzip();
         self.spare.fit(&self.columns, self.len());
-        // One task per chunk of new indices gathers that chunk of every column and of the
-        // tags into the spare buffers, so it reads its part of `order` once for all of them.
-        let chunk = super::chunk_len(order.len());
+        // One task per chunk of new indices gathers that chunk of every column, of the tags
+        // and of the extra column into the spare buffers, so it reads its part of `order`
+        // once for all of them.
+        let chunk = reorder_chunk_len(order.len());
+        let mut extra_chunks = new_extra.map(|new| new.chunks_mut(chunk));
         let mut tasks: Vec<GatherTask<'_, I, D>> = order
             .chunks(chunk)
             .zip(self.spare.tags.chunks_mut(chunk))
-            .map(|(order, tags)| GatherTask { order, tags, columns: Vec::with_capacity(self.columns.len()) })
+            .map(|(order, tags)| GatherTask {
+                order,
+                tags,
+                columns: Vec::with_capacity(self.columns.len()),
+                extra: extra_chunks.as_mut().and_then(Iterator::next),
+            })
             .collect();
         for spare in &mut self.spare.columns {
             for (task, chunk) in tasks.iter_mut().zip(spare.chunks_mut(chunk)) {
@@ -408,6 +429,9 @@ impl<const D: usize> ParticleSet<D> {
                 chunk.gather_from(&c.data, task.order);
             }
             gather(tags, task.order, task.tags);
+            if let (Some(new), Some(old)) = (task.extra, old_extra) {
+                gather(old, task.order, new);
+            }
         });
         for (c, spare) in self.columns.iter_mut().zip(&mut self.spare.columns) {
             std::mem::swap(&mut c.data, spare);

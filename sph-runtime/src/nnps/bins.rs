@@ -185,8 +185,8 @@ impl SetCells {
     }
 
     /// Reorders `set`, the set binned, into cell order, and records that particle `k` is now
-    /// the `k`-th in cell order: the set's properties are gathered by `sorted` while the cells
-    /// of the new order are filled in, in parallel over chunks of particles.
+    /// the `k`-th in cell order: the set's properties and the particles' cells are gathered by
+    /// `sorted` in one parallel pass ([`ParticleSet::reorder_with`]).
     pub(crate) fn reorder<const D: usize>(&mut self, set: &mut ParticleSet<D>) {
         self.new_cell.resize(self.cell.len(), 0);
         set.reorder_with(&self.sorted, Some((&self.cell, &mut self.new_cell)));

@@ -8,21 +8,26 @@ pub use collection::Particles;
 pub use property::{Kind, PropertyData, PropertyKind, ScalarKind, TensorKind, VectorKind};
 pub use set::{ParticleSet, Tag, names};
 
-/// Particles per rayon task in a parallel pass over `n` particles (reordering, binning): about
-/// four tasks per thread, so that the threads finish together, but at least 1024 particles, so
-/// that a task's fixed cost (about a microsecond) stays small, and at most 16384. Only the
-/// split of the work depends on the number of threads, never a result.
-pub(crate) fn chunk_len(n: usize) -> usize {
-    n.div_ceil(4 * rayon::current_num_threads()).clamp(1024, 16384)
+/// Particles per rayon task when a pass over `n` particles is cut into about `per_thread`
+/// tasks per thread, so that the threads finish together, but into tasks of at least 1024
+/// particles, so that a task's fixed cost (about a microsecond) stays small, and of at most
+/// `max`. Only the split of the work depends on the number of threads, never a result.
+fn task_len(n: usize, per_thread: usize, max: usize) -> usize {
+    n.div_ceil(per_thread * rayon::current_num_threads()).clamp(1024, max)
 }
 
-/// Particles per rayon task of a reordering: about sixteen tasks per thread, between 1024 and
-/// 4096 particles. A task gathers every property of its particles (some 100 bytes each), so
-/// it takes 10-40 µs; with fewer, longer tasks the thread that finishes first waits on the
-/// other for up to a task, and a worker that wakes late (10-80 µs here) finds no task left.
-/// Only the split of the work depends on the number of threads, never a result.
+/// Particles per rayon task of a light pass over `n` particles (the check of the smoothing
+/// lengths): about four tasks per thread, of at most 16384 particles.
+pub(crate) fn chunk_len(n: usize) -> usize {
+    task_len(n, 4, 16384)
+}
+
+/// Particles per rayon task of a reordering: about sixteen tasks per thread, of at most 4096
+/// particles. A task gathers every property of its particles (some 100 bytes each), so it
+/// takes 10-40 µs; with fewer, longer tasks the thread that finishes first waits on the other
+/// for up to a task, and a worker that wakes late (10-80 µs here) finds no task left.
 pub(crate) fn reorder_chunk_len(n: usize) -> usize {
-    n.div_ceil(16 * rayon::current_num_threads()).clamp(1024, 4096)
+    task_len(n, 16, 4096)
 }
 
 /// Entries per rayon task, at least, in a pass that does a few operations per entry (the

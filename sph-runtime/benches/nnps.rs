@@ -13,10 +13,12 @@
 //! - `traverse`: a summation density, Σ_j W(r_ij, h_i), over the neighbour list of every
 //!   particle, parallel over destinations (throughput in pairs).
 //!
-//! After the criterion groups of each size, a paired check alternates 1 and 2 threads seven
-//! times on each task and prints the best time of each and their ratio, the 2-thread
-//! speed-up: on a machine shared with other jobs the best of interleaved runs is the fairest
-//! ratio. First of all, the bench prints how long a sleeping worker thread takes to start on
+//! After the criterion groups of each size, a paired check alternates 1 and 2 threads on each
+//! task and prints the best and the median time of each and their ratios, the 2-thread
+//! speed-up: on a machine shared with other jobs, interleaved runs give the fairest ratio, and
+//! the list's and the traversal's, measured right after, show what the machine gave two
+//! threads at that moment. Rebuilds run five in a row per round; the first, after the pool
+//! sat idle, is reported apart, since it also pays for waking the pool's sleeping worker. First of all, the bench prints how long a sleeping worker thread takes to start on
 //! new work (`wake latency`), which bounds the speed-up of passes that take only tens of
 //! microseconds.
 //!
@@ -58,20 +60,73 @@ fn sides(d: usize) -> Vec<usize> {
     if full_run() { all } else { all[..1].to_vec() }
 }
 
-/// Runs `task` (which times its own measured part) alternately on each pool and prints the
-/// best time per pool and the speed-up of the last pool over the first.
-fn paired(label: &str, pools: &[(usize, rayon::ThreadPool)], mut task: impl FnMut() -> Duration + Send) {
-    let rounds = if full_run() { 7 } else { 1 };
-    let mut best = vec![Duration::MAX; pools.len()];
+/// How a paired check repeats its task: `rounds` rounds (one under `cargo test`), in each of
+/// which every pool in turn runs the task `runs` times in a row.
+#[derive(Clone, Copy)]
+struct Repeats {
+    rounds: usize,
+    runs: usize,
+}
+
+/// Lists and traversals: seven rounds of one run each.
+const ONCE: Repeats = Repeats { rounds: 7, runs: 1 };
+
+/// Rebuilds: short, so more rounds, and five in a row in each. The first of a round comes
+/// after the pool was idle while the other pool ran (its workers asleep); the four after it
+/// come right after a rebuild, with the workers awake, as in a run, where a rebuild follows
+/// the parallel sweeps of a step. Both are reported.
+const REBUILDS: Repeats = Repeats { rounds: 15, runs: 5 };
+
+/// Runs `task` (which times its own measured part) alternately on each pool as `repeats`
+/// says, and prints, per pool, the best and the median time and the speed-ups of the last
+/// pool over the first. With several runs in a row, those figures are of the runs after the
+/// first of each round, and the medians of the first runs are printed after them.
+fn paired(
+    label: &str,
+    pools: &[(usize, rayon::ThreadPool)],
+    repeats: Repeats,
+    mut task: impl FnMut() -> Duration + Send,
+) {
+    let Repeats { rounds, runs } = if full_run() { repeats } else { Repeats { rounds: 1, ..repeats } };
+    let (mut first, mut after): (Vec<Vec<Duration>>, Vec<Vec<Duration>>) =
+        (vec![Vec::new(); pools.len()], vec![Vec::new(); pools.len()]);
     for _ in 0..rounds {
-        for ((_, pool), best) in pools.iter().zip(&mut best) {
-            *best = (*best).min(pool.install(&mut task));
+        for (((_, pool), first), after) in pools.iter().zip(&mut first).zip(&mut after) {
+            pool.install(|| {
+                first.push(task());
+                after.extend((1..runs).map(|_| task()));
+            });
         }
     }
-    let times: Vec<String> =
-        pools.iter().zip(&best).map(|((t, _), b)| format!("{t}t {:.3} ms", b.as_secs_f64() * 1e3)).collect();
-    let speed_up = best[0].as_secs_f64() / best[best.len() - 1].as_secs_f64();
-    println!("paired {label}: {}, speed-up {speed_up:.2}", times.join(", "));
+    let ms = |d: Duration| d.as_secs_f64() * 1e3;
+    let best_and_median = |times: &mut Vec<Duration>| {
+        times.sort();
+        (ms(times[0]), ms(times[times.len() / 2]))
+    };
+    let last = pools.len() - 1;
+    let measured = if runs > 1 { &mut after } else { &mut first };
+    let (best, median): (Vec<f64>, Vec<f64>) = measured.iter_mut().map(best_and_median).unzip();
+    let each: Vec<String> = pools
+        .iter()
+        .zip(best.iter().zip(&median))
+        .map(|((t, _), (best, median))| format!("{t}t {best:.3} ms (median {median:.3})"))
+        .collect();
+    let mut line = format!(
+        "paired {label}: {}, speed-up {:.2} (of the medians {:.2})",
+        each.join(", "),
+        best[0] / best[last],
+        median[0] / median[last]
+    );
+    if runs > 1 {
+        let (_, idle): (Vec<f64>, Vec<f64>) = first.iter_mut().map(best_and_median).unzip();
+        let each: Vec<String> = pools.iter().zip(&idle).map(|((t, _), m)| format!("{t}t {m:.3} ms")).collect();
+        line += &format!(
+            "; first of {runs} after idle, medians: {}, speed-up {:.2}",
+            each.join(", "),
+            idle[0] / idle[last]
+        );
+    }
+    println!("{line}");
 }
 
 /// A lattice of `side^D` particles in the periodic unit box, jittered by up to 0.1 Δx, with
@@ -206,14 +261,14 @@ fn bench_dimension<const D: usize>(c: &mut Criterion) {
             });
         }
         let name = format!("nnps_{D}d/{n}");
-        paired(&format!("{name}/rebuild"), &pools, || warm.step());
+        paired(&format!("{name}/rebuild"), &pools, REBUILDS, || warm.step());
         search.rebuild(&mut p).unwrap();
-        paired(&format!("{name}/list"), &pools, || {
+        paired(&format!("{name}/list"), &pools, ONCE, || {
             let start = Instant::now();
             search.neighbour_list_into(&p, 0, 0, &mut list).unwrap();
             start.elapsed()
         });
-        paired(&format!("{name}/traverse"), &pools, || {
+        paired(&format!("{name}/traverse"), &pools, ONCE, || {
             let start = Instant::now();
             summation_density(&p, &domain, &list, &mut rho);
             start.elapsed()

@@ -18,12 +18,13 @@
 //! speed-up: on a machine shared with other jobs, interleaved runs give the fairest ratio, and
 //! the list's and the traversal's, measured right after, show what the machine gave two
 //! threads at that moment. Rebuilds run five in a row per round; the first, after the pool
-//! sat idle, is reported apart, since it also pays for waking the pool's sleeping worker. First of all, the bench prints how long a sleeping worker thread takes to start on
-//! new work (`wake latency`), which bounds the speed-up of passes that take only tens of
-//! microseconds.
+//! sat idle, is reported apart, since it also pays for waking the pool's sleeping worker.
+//! First of all, the bench prints how long a sleeping worker thread takes to start on new
+//! work (`wake latency`).
 //!
-//! `cargo bench -p sph-runtime --bench nnps` (`-- nnps_3d` for the 3D sizes only). Under `cargo test` (no `--bench` argument) only
-//! the 10^4 cases run, once each, and the paired check once.
+//! `cargo bench -p sph-runtime --bench nnps` (`-- nnps_3d` for the 3D sizes only). Under
+//! `cargo test` (no `--bench` argument) only the 10^4 cases run, once each, and each paired
+//! check for one round.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -98,10 +99,9 @@ fn paired(
             });
         }
     }
-    let ms = |d: Duration| d.as_secs_f64() * 1e3;
     let best_and_median = |times: &mut Vec<Duration>| {
         times.sort();
-        (ms(times[0]), ms(times[times.len() / 2]))
+        (times[0].as_secs_f64() * 1e3, times[times.len() / 2].as_secs_f64() * 1e3)
     };
     let last = pools.len() - 1;
     let measured = if runs > 1 { &mut after } else { &mut first };
@@ -118,7 +118,7 @@ fn paired(
         median[0] / median[last]
     );
     if runs > 1 {
-        let (_, idle): (Vec<f64>, Vec<f64>) = first.iter_mut().map(best_and_median).unzip();
+        let idle: Vec<f64> = first.iter_mut().map(|times| best_and_median(times).1).collect();
         let each: Vec<String> = pools.iter().zip(&idle).map(|((t, _), m)| format!("{t}t {m:.3} ms")).collect();
         line += &format!(
             "; first of {runs} after idle, medians: {}, speed-up {:.2}",
@@ -297,8 +297,8 @@ fn spin(d: Duration) {
 /// How long the second worker of a 2-thread pool takes to start on new work, after `gap` of
 /// serial work on the first (after 1 ms it is asleep): the time from a `join` whose first half
 /// spins 50 µs to the start of the second half on the other thread, and how often the first
-/// thread ran both halves because the other had not started within the 50 µs. The rebuild's
-/// parallel passes at 10^4 particles are 5-30 µs each, so this latency bounds its speed-up.
+/// thread ran both halves because the other had not started within the 50 µs. A rebuild that
+/// follows idle time pays it once; at 10^4 particles that is a sizeable part of its 0.1-0.3 ms.
 fn wake_latency() {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
     let trials = if full_run() { 400 } else { 10 };

@@ -19,6 +19,10 @@
 //! the list's and the traversal's, measured right after, show what the machine gave two
 //! threads at that moment. Rebuilds run five in a row per round; the first, after the pool
 //! sat idle, is reported apart, since it also pays for waking the pool's sleeping worker.
+//! Beside the rebuild, a `copy` control does what bounds a memory-bound pass: after the same
+//! move, a plain parallel copy of every property of the set (the bytes a reordering gathers,
+//! without the gather's indexing), in tasks of a reordering's size. Its speed-up is what the
+//! memory system gave a second thread at that moment.
 //! First of all, the bench prints how long a sleeping worker thread takes to start on new
 //! work (`wake latency`).
 //!
@@ -36,6 +40,7 @@ use rand_pcg::Pcg64;
 use rayon::prelude::*;
 use sph_runtime::kernel::{Kernel, QuinticSpline};
 use sph_runtime::nnps::{Domain, NeighbourList, NeighbourSearch};
+use sph_runtime::particles::PropertyData;
 use sph_runtime::{ParticleSet, Particles, PropertyKind, Vector};
 
 /// Thread counts compared.
@@ -177,6 +182,15 @@ struct WarmSet<const D: usize> {
 
 impl<const D: usize> WarmSet<D> {
     fn step(&mut self) -> Duration {
+        self.move_particles();
+        let start = Instant::now();
+        self.search.rebuild(&mut self.particles).unwrap();
+        start.elapsed()
+    }
+
+    /// Moves every particle by its velocity, forward on even steps and back on odd ones, on
+    /// the calling thread (as the integrator does at 10^4 particles, below its parallel size).
+    fn move_particles(&mut self) {
         let sign = if self.steps.is_multiple_of(2) { 1.0 } else { -1.0 };
         self.steps += 1;
         let set = &mut self.particles.sets_mut()[0];
@@ -184,10 +198,56 @@ impl<const D: usize> WarmSet<D> {
         self.moved.clear();
         self.moved.extend(x.iter().zip(v).map(|(x, v)| x + sign * v));
         set.vector_mut("x").unwrap().copy_from_slice(&self.moved);
+    }
+}
+
+impl<const D: usize> WarmSet<D> {
+    /// [`WarmSet::step`]'s move, then a timed copy of every property of the set into `to`
+    /// (copies of the set's columns, kept from one call to the next), in parallel over tasks
+    /// of [`copy_task_len`] particles that copy their particles of every column, as a
+    /// reordering's tasks gather them.
+    fn copy_step(&mut self, to: &mut [PropertyData<D>]) -> Duration {
+        self.move_particles();
+        let set = &self.particles.sets()[0];
+        let chunk = copy_task_len(set.len());
         let start = Instant::now();
-        self.search.rebuild(&mut self.particles).unwrap();
+        let mut tasks: Vec<Vec<CopyPair<'_, D>>> = (0..set.len().div_ceil(chunk)).map(|_| Vec::new()).collect();
+        for (to, (name, _)) in to.iter_mut().zip(set.properties()) {
+            let pairs: Vec<CopyPair<'_, D>> = match (to, set.data(name).unwrap()) {
+                (PropertyData::Scalar(to), PropertyData::Scalar(from)) => {
+                    to.chunks_mut(chunk).zip(from.chunks(chunk)).map(|(t, f)| CopyPair::Scalar(t, f)).collect()
+                }
+                (PropertyData::Vector(to), PropertyData::Vector(from)) => {
+                    to.chunks_mut(chunk).zip(from.chunks(chunk)).map(|(t, f)| CopyPair::Vector(t, f)).collect()
+                }
+                _ => unreachable!("the bench's set has scalar and vector properties, copied by kind"),
+            };
+            for (task, pair) in tasks.iter_mut().zip(pairs) {
+                task.push(pair);
+            }
+        }
+        tasks.into_par_iter().for_each(|pairs| {
+            for pair in pairs {
+                match pair {
+                    CopyPair::Scalar(to, from) => to.copy_from_slice(from),
+                    CopyPair::Vector(to, from) => to.copy_from_slice(from),
+                }
+            }
+        });
         start.elapsed()
     }
+}
+
+/// One task's chunk of one column in the copy control: where to, and from where.
+enum CopyPair<'a, const D: usize> {
+    Scalar(&'a mut [f64], &'a [f64]),
+    Vector(&'a mut [Vector<D>], &'a [Vector<D>]),
+}
+
+/// Particles per task of the copy control: a reordering's (about 16 tasks per thread, 1024 to
+/// 4096 particles each).
+fn copy_task_len(n: usize) -> usize {
+    n.div_ceil(16 * rayon::current_num_threads()).clamp(1024, 4096)
 }
 
 /// The summation density of every particle over its neighbour list.
@@ -262,6 +322,10 @@ fn bench_dimension<const D: usize>(c: &mut Criterion) {
         }
         let name = format!("nnps_{D}d/{n}");
         paired(&format!("{name}/rebuild"), &pools, REBUILDS, || warm.step());
+        let fluid = &warm.particles.sets()[0];
+        let mut copies: Vec<PropertyData<D>> =
+            fluid.properties().map(|(name, _)| fluid.data(name).unwrap().clone()).collect();
+        paired(&format!("{name}/copy"), &pools, REBUILDS, || warm.copy_step(&mut copies));
         search.rebuild(&mut p).unwrap();
         paired(&format!("{name}/list"), &pools, ONCE, || {
             let start = Instant::now();

@@ -16,8 +16,9 @@
 //! a register). That is linear in particles plus cells times parts, and the result is the
 //! serial sort's for any number of parts. It then reorders each set by cell, all properties
 //! and the particles' cells together, gathering them in parallel in short tasks (16 per
-//! thread, so that a worker that wakes late still finds work) into spare buffers that the set
-//! keeps and swapping them in (so a rebuild allocates nothing), so that the particles of one
+//! thread, so that a worker that wakes late still finds work; the particles that kept their
+//! order since the last rebuild, most of them, are copied as slices) into spare buffers that
+//! the set keeps and swapping them in (so a rebuild allocates nothing), so that the particles of one
 //! cell, and of one row of cells, sit next to each other in memory. A set found already in cell
 //! order (a wall that does not move) is neither sorted nor reordered. The cell order is the
 //! **linear cell index with axis 0 fastest**, not a Morton curve. With cells as wide as the

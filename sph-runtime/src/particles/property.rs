@@ -142,12 +142,12 @@ pub(crate) enum ChunkMut<'a, const D: usize> {
 
 impl<const D: usize> ChunkMut<'_, D> {
     /// Overwrites entry `k` of the chunk with entry `order[k]` of `from`, a column of the same
-    /// kind.
-    pub(crate) fn gather_from<I: Index>(self, from: &PropertyData<D>, order: &[I]) {
+    /// kind, read as `order` says.
+    pub(crate) fn gather_from<I: Index>(self, from: &PropertyData<D>, order: &Order<'_, I>) {
         match (self, from) {
-            (ChunkMut::Scalar(to), PropertyData::Scalar(from)) => gather(from, order, to),
-            (ChunkMut::Vector(to), PropertyData::Vector(from)) => gather(from, order, to),
-            (ChunkMut::Tensor(to), PropertyData::Tensor(from)) => gather(from, order, to),
+            (ChunkMut::Scalar(to), PropertyData::Scalar(from)) => order.gather(from, to),
+            (ChunkMut::Vector(to), PropertyData::Vector(from)) => order.gather(from, to),
+            (ChunkMut::Tensor(to), PropertyData::Tensor(from)) => order.gather(from, to),
             (_, from) => panic!("gathering a {} column into a chunk of another kind", from.kind()),
         }
     }
@@ -173,12 +173,63 @@ impl Index for u32 {
     }
 }
 
-/// `to[k] = from[order[k]]` for every `k`.
-pub(crate) fn gather<T: Copy, I: Index>(from: &[T], order: &[I], to: &mut [T]) {
-    assert_eq!(order.len(), to.len(), "one index per entry gathered");
-    for (to, &i) in to.iter_mut().zip(order) {
-        *to = from[i.index()];
+/// The old indices of a run of new entries of a reordering, `order[k]` for every `k`, and how
+/// to read them: one by one, or as runs of consecutive indices, each copied as one slice.
+pub(crate) enum Order<'a, I> {
+    /// Entry by entry.
+    Each(&'a [I]),
+    /// By runs ([`runs_of`]), which copy faster when they are long.
+    Runs(&'a [Run]),
+}
+
+/// A run of a reordering: new entries `to..to + len` are old entries `from..from + len`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Run {
+    pub(crate) to: u32,
+    pub(crate) from: u32,
+    pub(crate) len: u32,
+}
+
+impl<I: Index> Order<'_, I> {
+    /// `to[k] = from[order[k]]` for every `k`.
+    pub(crate) fn gather<T: Copy>(&self, from: &[T], to: &mut [T]) {
+        match self {
+            Order::Each(order) => {
+                assert_eq!(order.len(), to.len(), "one index per entry gathered");
+                for (to, &i) in to.iter_mut().zip(*order) {
+                    *to = from[i.index()];
+                }
+            }
+            Order::Runs(runs) => {
+                for run in *runs {
+                    let (to_start, from_start, len) = (run.to as usize, run.from as usize, run.len as usize);
+                    if len == 1 {
+                        to[to_start] = from[from_start];
+                    } else {
+                        to[to_start..to_start + len].copy_from_slice(&from[from_start..from_start + len]);
+                    }
+                }
+            }
+        }
     }
+}
+
+/// Cuts `order`, indices below `u32::MAX`, into its runs of consecutive indices, into `runs`
+/// (cleared first); new entries are counted from the start of `order`.
+pub(crate) fn runs_of<I: Index>(order: &[I], runs: &mut Vec<Run>) {
+    runs.clear();
+    let Some(first) = order.first() else { return };
+    let mut run = Run { to: 0, from: first.index() as u32, len: 1 };
+    for (k, i) in order.iter().enumerate().skip(1) {
+        let i = i.index() as u32;
+        if i == run.from + run.len {
+            run.len += 1;
+        } else {
+            runs.push(run);
+            run = Run { to: k as u32, from: i, len: 1 };
+        }
+    }
+    runs.push(run);
 }
 
 /// A kind of property as a type, with the value type of one particle's entry: `f64`,
@@ -224,3 +275,25 @@ macro_rules! kind_marker {
 kind_marker!(ScalarKind, Scalar, f64, "Scalar properties: `f64` per particle.");
 kind_marker!(VectorKind, Vector, Vector<D>, "Vector properties: [`Vector<D>`] per particle.");
 kind_marker!(TensorKind, Tensor, Tensor<D>, "Tensor properties: [`Tensor<D>`] per particle.");
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_order_cuts_into_its_runs_of_consecutive_indices() {
+        let mut runs = vec![Run { to: 9, from: 9, len: 9 }];
+        runs_of::<u32>(&[], &mut runs);
+        assert!(runs.is_empty());
+        let order: [u32; 7] = [5, 6, 7, 2, 3, 9, 4];
+        runs_of(&order, &mut runs);
+        let run = |to, from, len| Run { to, from, len };
+        assert_eq!(runs, [run(0, 5, 3), run(3, 2, 2), run(5, 9, 1), run(6, 4, 1)]);
+        let from: Vec<f64> = (0..10).map(|i| i as f64 * 1.5).collect();
+        let (mut by_runs, mut each) = (vec![0.0; 7], vec![0.0; 7]);
+        Order::<u32>::Runs(&runs).gather(&from, &mut by_runs);
+        Order::Each(&order).gather(&from, &mut each);
+        assert_eq!(by_runs, each);
+        assert_eq!(each, order.map(|i| from[i as usize]));
+    }
+}

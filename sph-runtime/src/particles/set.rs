@@ -1,12 +1,15 @@
 //! A particle set: named structure-of-arrays properties, a tag per particle, constants.
 
+use std::cell::RefCell;
 use std::collections::BTreeMap;
 use std::fmt;
 use std::ops::Range;
 
 use rayon::prelude::*;
 
-use super::property::{ChunkMut, Index, Kind, PropertyData, PropertyKind, ScalarKind, TensorKind, VectorKind, gather};
+use super::property::{
+    ChunkMut, Index, Kind, Order, PropertyData, PropertyKind, Run, ScalarKind, TensorKind, VectorKind, runs_of,
+};
 use super::reorder_chunk_len;
 use crate::error::{Result, SphError};
 use crate::types::{Tensor, Vector};
@@ -87,6 +90,20 @@ impl<const D: usize> fmt::Debug for Spare<D> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "Spare {{ {} columns of {} }}", self.columns.len(), self.tags.len())
     }
+}
+
+/// The shortest mean run of consecutive old indices for which a reordering task copies
+/// runs as slices rather than entries one by one. Between rebuilds most particles stay in
+/// their cell, so a task's order is mostly long runs (slices copied 6-25 % faster, measured
+/// on the nnps bench's rebuild); the first rebuild of a lattice, or a shuffled set, gives
+/// runs of a few particles, for which the entry-by-entry gather is faster (break-even near
+/// a mean of 4-5, by a micro-benchmark of ten scalar columns).
+const MIN_MEAN_RUN: usize = 4;
+
+thread_local! {
+    /// A reordering task's runs ([`runs_of`]), kept per thread so that a rebuild allocates
+    /// nothing once every thread has gathered a task.
+    static RUNS: RefCell<Vec<Run>> = const { RefCell::new(Vec::new()) };
 }
 
 /// The share of a reordering that one task does: new particles `k..k + order.len()` of every
@@ -405,8 +422,11 @@ impl<const D: usize> ParticleSet<D> {
         self.spare.fit(&self.columns, self.len());
         // One task per chunk of new indices gathers that chunk of every column, of the tags
         // and of the extra column into the spare buffers, so it reads its part of `order`
+        // (cut into runs of consecutive indices, copied as slices when they are long enough)
         // once for all of them.
         let chunk = reorder_chunk_len(order.len());
+        // Runs hold u32 indices.
+        let by_runs = u32::try_from(order.len()).is_ok();
         let mut extra_chunks = new_extra.map(|new| new.chunks_mut(chunk));
         let mut tasks: Vec<GatherTask<'_, I, D>> = order
             .chunks(chunk)
@@ -425,13 +445,23 @@ impl<const D: usize> ParticleSet<D> {
         }
         let (columns, tags) = (&self.columns, &self.tags);
         tasks.into_par_iter().for_each(|task| {
-            for (chunk, c) in task.columns.into_iter().zip(columns) {
-                chunk.gather_from(&c.data, task.order);
-            }
-            gather(tags, task.order, task.tags);
-            if let (Some(new), Some(old)) = (task.extra, old_extra) {
-                gather(old, task.order, new);
-            }
+            RUNS.with_borrow_mut(|runs| {
+                if by_runs {
+                    runs_of(task.order, runs);
+                }
+                let order = if by_runs && runs.len() * MIN_MEAN_RUN <= task.order.len() {
+                    Order::Runs(runs)
+                } else {
+                    Order::Each(task.order)
+                };
+                for (chunk, c) in task.columns.into_iter().zip(columns) {
+                    chunk.gather_from(&c.data, &order);
+                }
+                order.gather(tags, task.tags);
+                if let (Some(new), Some(old)) = (task.extra, old_extra) {
+                    order.gather(old, new);
+                }
+            });
         });
         for (c, spare) in self.columns.iter_mut().zip(&mut self.spare.columns) {
             std::mem::swap(&mut c.data, spare);
@@ -550,5 +580,46 @@ mod tests {
         assert_eq!(set.len(), 3);
         assert_eq!(set.tags(), &[Tag::Real, Tag::Real, Tag::Real]);
         assert_eq!(set.vector("x").unwrap()[2], Vector::<2>::new(2.0, 0.0));
+    }
+
+    /// A set of `n` particles whose every column and tag says which particle it was.
+    fn numbered(n: usize) -> ParticleSet<3> {
+        let mut set = ParticleSet::new("fluid", n);
+        set.set_scalar("rho", (0..n).map(|i| i as f64).collect()).unwrap();
+        set.set_vector("x", (0..n).map(|i| Vector::<3>::repeat(i as f64)).collect()).unwrap();
+        set.set_tensor("gradv", (0..n).map(|i| Tensor::<3>::from_element(-(i as f64))).collect()).unwrap();
+        for (i, tag) in set.tags_mut().iter_mut().enumerate() {
+            if i % 3 == 0 {
+                *tag = Tag::Boundary;
+            }
+        }
+        set
+    }
+
+    #[test]
+    fn reordering_by_runs_and_entry_by_entry_both_give_each_particle_its_values() {
+        use rand::SeedableRng;
+        use rand::seq::SliceRandom;
+        let n = 50_000;
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(7);
+        // Long runs (blocks of 100 in shuffled order), short runs (shuffled particles), and
+        // both in one order, so that tasks of one reordering take different ways.
+        let mut blocks: Vec<usize> = (0..n / 100).collect();
+        blocks.shuffle(&mut rng);
+        let long: Vec<usize> = blocks.iter().flat_map(|b| b * 100..(b + 1) * 100).collect();
+        let mut short: Vec<usize> = (0..n).collect();
+        short.shuffle(&mut rng);
+        let mut mixed: Vec<usize> = (0..n).collect();
+        mixed[n / 2..].shuffle(&mut rng);
+        for order in [long, short, mixed] {
+            let mut set = numbered(n);
+            set.permute(&order).unwrap();
+            for (k, &i) in order.iter().enumerate() {
+                assert_eq!(set.scalar("rho").unwrap()[k], i as f64);
+                assert_eq!(set.vector("x").unwrap()[k], Vector::<3>::repeat(i as f64));
+                assert_eq!(set.tensor("gradv").unwrap()[k], Tensor::<3>::from_element(-(i as f64)));
+                assert_eq!(set.tags()[k], if i % 3 == 0 { Tag::Boundary } else { Tag::Real });
+            }
+        }
     }
 }

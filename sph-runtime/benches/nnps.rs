@@ -40,7 +40,7 @@ use rand_pcg::Pcg64;
 use rayon::prelude::*;
 use sph_runtime::kernel::{Kernel, QuinticSpline};
 use sph_runtime::nnps::{Domain, NeighbourList, NeighbourSearch};
-use sph_runtime::particles::PropertyData;
+use sph_runtime::particles::{PropertyData, reorder_chunk_len};
 use sph_runtime::{ParticleSet, Particles, PropertyKind, Vector};
 
 /// Thread counts compared.
@@ -199,31 +199,30 @@ impl<const D: usize> WarmSet<D> {
         self.moved.extend(x.iter().zip(v).map(|(x, v)| x + sign * v));
         set.vector_mut("x").unwrap().copy_from_slice(&self.moved);
     }
-}
 
-impl<const D: usize> WarmSet<D> {
     /// [`WarmSet::step`]'s move, then a timed copy of every property of the set into `to`
     /// (copies of the set's columns, kept from one call to the next), in parallel over tasks
-    /// of [`copy_task_len`] particles that copy their particles of every column, as a
+    /// of a reordering's size ([`reorder_chunk_len`]) that copy their particles of every column, as a
     /// reordering's tasks gather them.
     fn copy_step(&mut self, to: &mut [PropertyData<D>]) -> Duration {
         self.move_particles();
         let set = &self.particles.sets()[0];
-        let chunk = copy_task_len(set.len());
+        let chunk = reorder_chunk_len(set.len());
         let start = Instant::now();
         let mut tasks: Vec<Vec<CopyPair<'_, D>>> = (0..set.len().div_ceil(chunk)).map(|_| Vec::new()).collect();
         for (to, (name, _)) in to.iter_mut().zip(set.properties()) {
-            let pairs: Vec<CopyPair<'_, D>> = match (to, set.data(name).unwrap()) {
+            match (to, set.data(name).unwrap()) {
                 (PropertyData::Scalar(to), PropertyData::Scalar(from)) => {
-                    to.chunks_mut(chunk).zip(from.chunks(chunk)).map(|(t, f)| CopyPair::Scalar(t, f)).collect()
+                    for (task, (to, from)) in tasks.iter_mut().zip(to.chunks_mut(chunk).zip(from.chunks(chunk))) {
+                        task.push(CopyPair::Scalar(to, from));
+                    }
                 }
                 (PropertyData::Vector(to), PropertyData::Vector(from)) => {
-                    to.chunks_mut(chunk).zip(from.chunks(chunk)).map(|(t, f)| CopyPair::Vector(t, f)).collect()
+                    for (task, (to, from)) in tasks.iter_mut().zip(to.chunks_mut(chunk).zip(from.chunks(chunk))) {
+                        task.push(CopyPair::Vector(to, from));
+                    }
                 }
                 _ => unreachable!("the bench's set has scalar and vector properties, copied by kind"),
-            };
-            for (task, pair) in tasks.iter_mut().zip(pairs) {
-                task.push(pair);
             }
         }
         tasks.into_par_iter().for_each(|pairs| {
@@ -242,12 +241,6 @@ impl<const D: usize> WarmSet<D> {
 enum CopyPair<'a, const D: usize> {
     Scalar(&'a mut [f64], &'a [f64]),
     Vector(&'a mut [Vector<D>], &'a [Vector<D>]),
-}
-
-/// Particles per task of the copy control: a reordering's (about 16 tasks per thread, 1024 to
-/// 4096 particles each).
-fn copy_task_len(n: usize) -> usize {
-    n.div_ceil(16 * rayon::current_num_threads()).clamp(1024, 4096)
 }
 
 /// The summation density of every particle over its neighbour list.

@@ -18,8 +18,8 @@
 //! and the particles' cells together, gathering them in parallel in short tasks (16 per
 //! thread, so that a worker that wakes late still finds work; the particles that kept their
 //! order since the last rebuild, most of them, are copied as slices) into spare buffers that
-//! the set keeps and swapping them in (so a rebuild allocates nothing), so that the particles of one
-//! cell, and of one row of cells, sit next to each other in memory. A set found already in cell
+//! the set keeps and swapping them in (so a rebuild allocates nothing), so that the particles
+//! of one cell, and of one row of cells, sit next to each other in memory. A set found already in cell
 //! order (a wall that does not move) is neither sorted nor reordered. The cell order is the
 //! **linear cell index with axis 0 fastest**, not a Morton curve. With cells as wide as the
 //! support, a stencil is only 3 cells wide, so what locality buys is contiguity, and the linear

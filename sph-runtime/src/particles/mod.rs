@@ -25,8 +25,9 @@ pub(crate) fn chunk_len(n: usize) -> usize {
 /// Particles per rayon task of a reordering: about sixteen tasks per thread, of at most 4096
 /// particles. A task gathers every property of its particles (some 100 bytes each), so it
 /// takes 10-40 µs; with fewer, longer tasks the thread that finishes first waits on the other
-/// for up to a task, and a worker that wakes late (10-80 µs here) finds no task left.
-pub(crate) fn reorder_chunk_len(n: usize) -> usize {
+/// for up to a task, and a worker that wakes late (10-80 µs here) finds no task left. Public
+/// so that the nnps bench's copy control cuts its copy into the same tasks.
+pub fn reorder_chunk_len(n: usize) -> usize {
     task_len(n, 16, 4096)
 }
 

@@ -94,8 +94,9 @@ impl<const D: usize> fmt::Debug for Spare<D> {
 
 /// The shortest mean run of consecutive old indices for which a reordering task copies
 /// runs as slices rather than entries one by one. Between rebuilds most particles stay in
-/// their cell, so a task's order is mostly long runs (slices copied 6-25 % faster, measured
-/// on the nnps bench's rebuild); the first rebuild of a lattice, or a shuffled set, gives
+/// their cell, so a task's order is mostly long runs (copied as slices, the nnps bench's
+/// warm-set rebuild took 10-25 % less time in interleaved A/B runs); the first rebuild of a
+/// lattice, or a shuffled set, gives
 /// runs of a few particles, for which the entry-by-entry gather is faster (break-even near
 /// a mean of 4-5, by a micro-benchmark of ten scalar columns).
 const MIN_MEAN_RUN: usize = 4;
@@ -614,10 +615,11 @@ mod tests {
         for order in [long, short, mixed] {
             let mut set = numbered(n);
             set.permute(&order).unwrap();
+            let (rho, x, gradv) = (set.scalar("rho").unwrap(), set.vector("x").unwrap(), set.tensor("gradv").unwrap());
             for (k, &i) in order.iter().enumerate() {
-                assert_eq!(set.scalar("rho").unwrap()[k], i as f64);
-                assert_eq!(set.vector("x").unwrap()[k], Vector::<3>::repeat(i as f64));
-                assert_eq!(set.tensor("gradv").unwrap()[k], Tensor::<3>::from_element(-(i as f64)));
+                assert_eq!(rho[k], i as f64);
+                assert_eq!(x[k], Vector::<3>::repeat(i as f64));
+                assert_eq!(gradv[k], Tensor::<3>::from_element(-(i as f64)));
                 assert_eq!(set.tags()[k], if i % 3 == 0 { Tag::Boundary } else { Tag::Real });
             }
         }

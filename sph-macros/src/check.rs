@@ -2,7 +2,7 @@
 //! offending argument, with the fix in the message.
 
 use crate::context::Context;
-use crate::model::{Arg, ArgRole, Equation, Passing, Phase, Side};
+use crate::model::{Arg, ArgRole, Dimension, Equation, Passing, Phase, Side};
 use crate::vocabulary::{PhaseKind, ValueKind};
 
 /// Runs every rule.
@@ -17,6 +17,7 @@ pub fn equation(cx: &mut Context, eq: &Equation) {
             pair_quantity_only_in_pair_phase(cx, phase, arg);
             pair_quantity_type(cx, arg);
             property_type(cx, phase, arg);
+            dimension_is_generic(cx, arg);
             index_and_time_types(cx, phase, arg);
         }
         arguments_are_unique(cx, phase);
@@ -161,6 +162,32 @@ fn property_type(cx: &mut Context, phase: &Phase, arg: &Arg) {
             ),
         }
     }
+}
+
+/// `Vector<D>` and `Tensor<D>`, never a dimension of their own: the columns are bound in the
+/// macro's `D`, so `Tensor<3>` would not match them (rustc's error then points at the macro).
+fn dimension_is_generic(cx: &mut Context, arg: &Arg) {
+    let Some(dimension) = &arg.dimension else { return };
+    // A pair quantity of the wrong kind has its own message, with the whole fix.
+    if let ArgRole::Pair(q) = arg.role
+        && arg.kind != Some(q.kind)
+    {
+        return;
+    }
+    let ty = &arg.type_name;
+    let what = match dimension {
+        Dimension::Generic => return,
+        Dimension::Fixed(d) => format!("`{ty}<{d}>` fixes the dimension"),
+        Dimension::Other(d) if d.is_empty() => format!("`{ty}` needs the dimension"),
+        Dimension::Other(d) => format!("`{ty}<{d}>` uses a dimension other than `D`"),
+    };
+    cx.error_spanned(
+        &arg.value_ty,
+        format!(
+            "{what}: write `{ty}<D>`; the macro makes the equation generic in the dimension D, \
+             so one definition serves 2D and 3D"
+        ),
+    );
 }
 
 /// `d_idx` and `s_idx` are `usize`; `t` and `dt` are `f64`; all by value.

@@ -16,6 +16,11 @@ impl Context {
         self.errors.push(syn::Error::new(span, message));
     }
 
+    /// Records an error covering all of `tokens` (on stable, a span covers one token only).
+    pub fn error_spanned(&mut self, tokens: impl quote::ToTokens, message: impl Display) {
+        self.errors.push(syn::Error::new_spanned(tokens, message));
+    }
+
     /// True when no error was recorded.
     pub fn is_ok(&self) -> bool {
         self.errors.is_empty()

@@ -96,8 +96,24 @@ pub struct Arg {
     pub kind: Option<ValueKind>,
     /// The last path segment of the value type as written, for messages.
     pub type_name: String,
+    /// The dimension written in the value type, for `Vector<..>` and `Tensor<..>`.
+    pub dimension: Option<Dimension>,
     /// The span of the whole argument.
     pub span: Span,
     /// The span of the type.
     pub type_span: Span,
+    /// The value type as written (`Tensor<3>` in `&mut Tensor<3>`), for errors that cover
+    /// all of it.
+    pub value_ty: syn::Type,
+}
+
+/// The dimension argument of a `Vector<..>` or `Tensor<..>` type, as written.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Dimension {
+    /// `D`, the dimension the macro makes the equation generic in.
+    Generic,
+    /// A literal or a constant expression (`3`, `{ 2 }`): one dimension only.
+    Fixed(String),
+    /// Another name (`N`), several arguments, or none (empty).
+    Other(String),
 }

@@ -4,7 +4,7 @@
 use syn::spanned::Spanned;
 
 use crate::context::Context;
-use crate::model::{Arg, ArgRole, Equation, Passing, Phase, Side};
+use crate::model::{Arg, ArgRole, Dimension, Equation, Passing, Phase, Side};
 use crate::vocabulary::{self, PAIR_QUANTITIES, PHASES, ValueKind};
 
 /// Parses the impl block; errors go to `cx`, and what could be understood is returned.
@@ -106,11 +106,30 @@ fn argument(cx: &mut Context, pat_type: &syn::PatType) -> Option<Arg> {
         "Tensor" => Some(ValueKind::Tensor),
         _ => None,
     };
-    Some(Arg { ident, role, passing, kind, type_name, span: pat_type.span(), type_span: pat_type.ty.span() })
+    let dimension = matches!(kind, Some(ValueKind::Vector | ValueKind::Tensor)).then(|| dimension(value_ty));
+    Some(Arg {
+        ident,
+        role,
+        passing,
+        kind,
+        type_name,
+        dimension,
+        span: pat_type.span(),
+        type_span: pat_type.ty.span(),
+        value_ty: value_ty.clone(),
+    })
 }
 
 fn unknown_argument(cx: &mut Context, ident: &syn::Ident) {
     let name = ident.to_string();
+    // A reversed pair name is not a typo: say what the `ij` form is relative to it.
+    if let Some(q) = vocabulary::reversed_pair_quantity(&name) {
+        cx.error(
+            ident.span(),
+            format!("unknown argument `{name}`: did you mean `{0}`? note that `{0}` is {1}", q.name, q.swapped),
+        );
+        return;
+    }
     let known = PAIR_QUANTITIES.iter().map(|q| q.name).chain([
         vocabulary::DST_INDEX,
         vocabulary::SRC_INDEX,
@@ -148,6 +167,25 @@ fn passing(ty: &syn::Type) -> (Passing, &syn::Type) {
         }
         syn::Type::Paren(p) => passing(&p.elem),
         other => (Passing::Value, other),
+    }
+}
+
+/// The dimension argument of a `Vector<..>` or `Tensor<..>` path type.
+pub fn dimension(ty: &syn::Type) -> Dimension {
+    let syn::Type::Path(p) = ty else { return Dimension::Other(String::new()) };
+    let Some(syn::PathArguments::AngleBracketed(generics)) = p.path.segments.last().map(|s| &s.arguments) else {
+        return Dimension::Other(String::new());
+    };
+    let args = &generics.args;
+    let written = quote::quote!(#args).to_string();
+    match args.first() {
+        _ if args.len() != 1 => Dimension::Other(written),
+        Some(syn::GenericArgument::Type(syn::Type::Path(d))) if d.qself.is_none() && d.path.is_ident("D") => {
+            Dimension::Generic
+        }
+        // A bare name parses as a type; only expressions (literals, blocks) are constants.
+        Some(syn::GenericArgument::Const(_)) => Dimension::Fixed(written),
+        _ => Dimension::Other(written),
     }
 }
 

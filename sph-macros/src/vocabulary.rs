@@ -106,6 +106,9 @@ pub struct PairQuantity {
     pub rewritable: bool,
     /// What it is, for error messages.
     pub meaning: &'static str,
+    /// What it is and how it relates to the same quantity with i and j swapped, for the hint
+    /// on a reversed name (`xji`, `dwji`): the runtime computes the `ij` forms only.
+    pub swapped: &'static str,
 }
 
 /// Every pair quantity.
@@ -116,27 +119,75 @@ pub const PAIR_QUANTITIES: &[PairQuantity] = &[
         flag: "XIJ",
         rewritable: false,
         meaning: "x_i - x_j (periodic minimum image)",
+        swapped: "x_i − x_j, the negative of x_j − x_i: write `-xij`",
     },
-    PairQuantity { name: "vij", kind: ValueKind::Vector, flag: "VIJ", rewritable: false, meaning: "v_i - v_j" },
-    PairQuantity { name: "rij", kind: ValueKind::Scalar, flag: "RIJ", rewritable: false, meaning: "|x_ij|" },
-    PairQuantity { name: "r2ij", kind: ValueKind::Scalar, flag: "R2IJ", rewritable: false, meaning: "|x_ij|²" },
-    PairQuantity { name: "hij", kind: ValueKind::Scalar, flag: "HIJ", rewritable: false, meaning: "(h_i + h_j)/2" },
     PairQuantity {
-        name: "rhoij", kind: ValueKind::Scalar, flag: "RHOIJ", rewritable: false, meaning: "(ρ_i + ρ_j)/2"
+        name: "vij",
+        kind: ValueKind::Vector,
+        flag: "VIJ",
+        rewritable: false,
+        meaning: "v_i - v_j",
+        swapped: "v_i − v_j, the negative of v_j − v_i: write `-vij`",
     },
-    PairQuantity { name: "wij", kind: ValueKind::Scalar, flag: "WIJ", rewritable: true, meaning: "W(r_ij, h_ij)" },
+    PairQuantity {
+        name: "rij",
+        kind: ValueKind::Scalar,
+        flag: "RIJ",
+        rewritable: false,
+        meaning: "|x_ij|",
+        swapped: "|x_i − x_j|, which equals r_ji: use `rij` as it is",
+    },
+    PairQuantity {
+        name: "r2ij",
+        kind: ValueKind::Scalar,
+        flag: "R2IJ",
+        rewritable: false,
+        meaning: "|x_ij|²",
+        swapped: "|x_i − x_j|², which equals r_ji²: use `r2ij` as it is",
+    },
+    PairQuantity {
+        name: "hij",
+        kind: ValueKind::Scalar,
+        flag: "HIJ",
+        rewritable: false,
+        meaning: "(h_i + h_j)/2",
+        swapped: "(h_i + h_j)/2, which equals h_ji: use `hij` as it is",
+    },
+    PairQuantity {
+        name: "rhoij",
+        kind: ValueKind::Scalar,
+        flag: "RHOIJ",
+        rewritable: false,
+        meaning: "(ρ_i + ρ_j)/2",
+        swapped: "(ρ_i + ρ_j)/2, which equals ρ_ji: use `rhoij` as it is",
+    },
+    PairQuantity {
+        name: "wij",
+        kind: ValueKind::Scalar,
+        flag: "WIJ",
+        rewritable: true,
+        meaning: "W(r_ij, h_ij)",
+        swapped: "W(r_ij, h_ij), which equals W_ji (the kernel is symmetric): use `wij` as it is",
+    },
     PairQuantity {
         name: "dwij",
         kind: ValueKind::Vector,
         flag: "DWIJ",
         rewritable: true,
         meaning: "∇_i W(r_ij, h_ij)",
+        swapped: "∇_i W(r_ij, h_ij), and ∇_i W_ij = −∇_j W_ji: write `-dwij` for ∇_j W_ji",
     },
 ];
 
 /// The pair quantity of that name.
 pub fn pair_quantity(name: &str) -> Option<&'static PairQuantity> {
     PAIR_QUANTITIES.iter().find(|q| q.name == name)
+}
+
+/// The pair quantity that `name` writes with i and j swapped (`xji`, `r2ji`, `dwji`).
+pub fn reversed_pair_quantity(name: &str) -> Option<&'static PairQuantity> {
+    let stem = name.strip_suffix("ji")?;
+    PAIR_QUANTITIES.iter().find(|q| q.name.strip_suffix("ij") == Some(stem))
 }
 
 /// The phase of that method name.
@@ -167,4 +218,21 @@ fn edit_distance(a: &str, b: &str) -> usize {
         }
     }
     row[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_pair_quantity_is_found_from_its_reversed_name() {
+        for q in PAIR_QUANTITIES {
+            let reversed = format!("{}ji", q.name.strip_suffix("ij").expect("pair quantities end in `ij`"));
+            assert_eq!(reversed_pair_quantity(&reversed).map(|r| r.name), Some(q.name));
+            assert!(q.swapped.contains(&format!("`{}`", q.name)) || q.swapped.contains(&format!("`-{}`", q.name)));
+        }
+        for name in ["xij", "ji", "pji", "dw_ji", "xj"] {
+            assert!(reversed_pair_quantity(name).is_none(), "{name}");
+        }
+    }
 }

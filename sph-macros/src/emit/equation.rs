@@ -7,7 +7,8 @@ use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
 use super::{dsl, kind_marker, value_type};
-use crate::model::{Arg, ArgRole, Equation, Passing, Phase, Side};
+use crate::model::{Arg, ArgRole, Dimension, Equation, Passing, Phase, Side};
+use crate::parse;
 use crate::vocabulary::{PAIR_QUANTITIES, PhaseKind, ValueKind};
 
 /// The whole expansion of one equation.
@@ -42,17 +43,42 @@ fn inherent_impl(eq: &Equation) -> syn::ItemImpl {
 }
 
 /// The impl block with `const D` on every method, for when the checks failed: the user then
-/// sees the DSL's messages and not follow-on errors about an unknown `D`.
+/// sees the DSL's messages and not follow-on errors about an unknown `D` or, in the bodies,
+/// about a dimension written as a number (`Tensor<3>`), which the signatures then take as `D`.
 pub fn fallback_impl(eq: &Equation) -> syn::ItemImpl {
     let mut item = eq.item.clone();
-    if !eq.has_dimension {
-        for impl_item in &mut item.items {
-            if let syn::ImplItem::Fn(method) = impl_item {
+    for impl_item in &mut item.items {
+        if let syn::ImplItem::Fn(method) = impl_item {
+            if !eq.has_dimension {
                 method.sig.generics.params.push(syn::parse_quote!(const D: usize));
+            }
+            for input in &mut method.sig.inputs {
+                if let syn::FnArg::Typed(arg) = input {
+                    generic_dimension(&mut arg.ty);
+                }
             }
         }
     }
     item
+}
+
+/// `Vector<D>` for `Vector<3>`, `Vector<N>` or `Vector`, through references and slices; other
+/// types as they are.
+fn generic_dimension(ty: &mut syn::Type) {
+    match ty {
+        syn::Type::Reference(r) => generic_dimension(&mut r.elem),
+        syn::Type::Slice(s) => generic_dimension(&mut s.elem),
+        syn::Type::Paren(p) => generic_dimension(&mut p.elem),
+        syn::Type::Path(_) if parse::dimension(ty) != Dimension::Generic => {
+            let syn::Type::Path(p) = ty else { return };
+            if let Some(segment) = p.path.segments.last_mut()
+                && (segment.ident == "Vector" || segment.ident == "Tensor")
+            {
+                segment.arguments = syn::PathArguments::AngleBracketed(syn::parse_quote!(<D>));
+            }
+        }
+        _ => {}
+    }
 }
 
 fn trait_impl(eq: &Equation) -> TokenStream {

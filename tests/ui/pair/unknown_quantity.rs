@@ -4,8 +4,8 @@ struct Continuity;
 
 #[equation]
 impl Continuity {
-    fn interact(&self, d_arho: &mut f64, s_m: f64, vij: Vector<D>, dwji: Vector<D>) {
-        *d_arho += s_m * vij.dot(&dwji);
+    fn interact(&self, d_arho: &mut f64, s_m: f64, vij: Vector<D>, dw_ij: Vector<D>) {
+        *d_arho += s_m * vij.dot(&dw_ij);
     }
 }
 

@@ -344,6 +344,14 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Stage<D> for Gr
         &self.name
     }
 
+    fn destination(&self) -> &str {
+        &self.dst
+    }
+
+    fn sources(&self) -> &[String] {
+        &self.sources
+    }
+
     fn describe(&self) -> Vec<EquationInfo> {
         E::describe()
     }

@@ -8,6 +8,10 @@ use crate::error::Result;
 pub trait Stage<const D: usize>: Send {
     /// The group's name.
     fn name(&self) -> &str;
+    /// The destination set's name.
+    fn destination(&self) -> &str;
+    /// The source sets' names.
+    fn sources(&self) -> &[String];
     /// The equations, in order.
     fn describe(&self) -> Vec<EquationInfo>;
     /// Checks, without running, that every property each equation needs is on the sets with

@@ -5,11 +5,13 @@ mod health;
 mod scheme;
 mod time_step;
 mod timings;
+mod unread;
 
 pub use health::{check_finite, check_motion};
 pub use scheme::Scheme;
 pub use time_step::TimeStep;
 pub use timings::{CHECKS, INTEGRATOR, NEIGHBOURS, Timings};
+pub use unread::{SimilarName, UnreadProperty, Writer, unread_properties};
 
 use std::time::{Duration, Instant};
 

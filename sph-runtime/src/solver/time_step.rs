@@ -4,6 +4,9 @@ use crate::dsl::System;
 use crate::error::{Result, SphError};
 use crate::particles::names;
 
+/// The acceleration the force limit reads.
+const FORCE_RATE: &str = "acc";
+
 /// How the time step is chosen.
 #[derive(Debug, Clone, PartialEq)]
 pub enum TimeStep {
@@ -29,6 +32,20 @@ pub enum TimeStep {
 }
 
 impl TimeStep {
+    /// The (set, property) pairs the rule reads: h and v of its sets, and `acc` with a force
+    /// limit.
+    pub fn reads(&self) -> Vec<(&str, &str)> {
+        let TimeStep::Adaptive { sets, force, .. } = self else { return Vec::new() };
+        let mut reads = Vec::new();
+        for set in sets {
+            reads.extend([(set.as_str(), names::SMOOTHING_LENGTH), (set.as_str(), names::VELOCITY)]);
+            if *force > 0.0 {
+                reads.push((set.as_str(), FORCE_RATE));
+            }
+        }
+        reads
+    }
+
     /// The step for the system as it is now.
     pub fn dt<const D: usize>(&self, system: &System<D>) -> Result<f64> {
         let (sets, c0, nu, cfl, viscous, force) = match self {
@@ -47,7 +64,7 @@ impl TimeStep {
                 }
             }
             if force > 0.0 {
-                let acc = set.vector("acc")?;
+                let acc = set.vector(FORCE_RATE)?;
                 for (h, a) in h.iter().zip(acc) {
                     let a = a.norm();
                     if a > 0.0 {

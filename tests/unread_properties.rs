@@ -1,0 +1,105 @@
+//! What the library's schemes write and never read, with and without each turbulence model
+//! (a misspelt property name in a scheme or an equation would show here), and the guide's
+//! model, which writes `nu_t`, on the library's stress, which reads `nut`.
+
+use schemes::{FluidParameters, SchemeName, Turbulence, TurbulenceModel};
+use sph_runtime::Tensor;
+use sph_runtime::integrator::IntegratorKind;
+use sph_runtime::kernel::QuinticSpline;
+use sph_runtime::solver::TimeStep;
+
+/// No model, then every model with the plain and with the corrected velocity gradient.
+fn turbulence_options() -> Vec<Option<Turbulence>> {
+    let mut options = vec![None];
+    for model in TurbulenceModel::ALL {
+        for corrected_gradient in [false, true] {
+            options.push(Some(Turbulence { corrected_gradient, ..Turbulence::new(model) }));
+        }
+    }
+    options
+}
+
+/// The Taylor-Green vortex's parameters at nx = 32, Re = 100.
+fn parameters(turbulence: Option<Turbulence>) -> FluidParameters {
+    let dx = 1.0 / 32.0;
+    FluidParameters {
+        fluid: "fluid".into(),
+        rho0: 1.0,
+        c0: 10.0,
+        nu: 0.01,
+        background_pressure: 100.0,
+        velocity_scale: 1.0,
+        dx,
+        h: dx,
+        integrator: IntegratorKind::Pec,
+        time_step: TimeStep::Fixed(0.25 * dx / 11.0),
+        turbulence,
+    }
+}
+
+#[test]
+fn the_schemes_leave_only_the_sound_speed_of_wcsph_unread() {
+    for name in SchemeName::ALL {
+        for turbulence in turbulence_options() {
+            let label = format!("{name} with {turbulence:?}");
+            let scheme = schemes::build::<2, _>(name, &parameters(turbulence), QuinticSpline);
+            let unread: Vec<String> = scheme.unread_properties(&[]).iter().map(ToString::to_string).collect();
+            // WCSPH's Tait equation writes the sound speed for the artificial viscosity, which
+            // the scheme (Morris' viscosity) does not take.
+            let expected = match name {
+                SchemeName::Wcsph => vec![
+                    "`cs` of set `fluid` is written by `TaitEquationOfState` (group `equation of state`) \
+                     and read by nothing"
+                        .to_string(),
+                ],
+                _ => vec![],
+            };
+            assert_eq!(unread, expected, "{label}");
+        }
+    }
+}
+
+/// The guide's Vreman model (docs/writing-equations.md), which writes `nu_t`.
+struct VremanViscosity {
+    c: f64,
+    delta: f64,
+}
+
+#[sph_runtime::equation]
+impl VremanViscosity {
+    fn post_loop(&self, d_gradv: Tensor<D>, d_nu_t: &mut f64) {
+        let beta = d_gradv * d_gradv.transpose() * (self.delta * self.delta);
+        let mut b_beta = 0.0;
+        for i in 0..D {
+            for j in i + 1..D {
+                b_beta += beta[(i, i)] * beta[(j, j)] - beta[(i, j)] * beta[(i, j)];
+            }
+        }
+        let alpha2 = d_gradv.norm_squared();
+        *d_nu_t = if alpha2 > 0.0 { self.c * (b_beta.max(0.0) / alpha2).sqrt() } else { 0.0 };
+    }
+}
+
+#[test]
+fn the_guides_model_on_the_librarys_stress_is_reported() {
+    use equations::gradient::VelocityGradient;
+    use equations::turbulence::{EddyViscosityStress, SubgridStressDivergence};
+    use sph_runtime::dsl::Group;
+    use sph_runtime::integrator::{Integrated, Integrator};
+    use sph_runtime::solver::Scheme;
+
+    let (k, model) = (QuinticSpline, VremanViscosity { c: 0.07, delta: 1.0 / 32.0 });
+    let stages = vec![
+        Group::new("eddy viscosity", "fluid", &["fluid"], k, (VelocityGradient, model, EddyViscosityStress)).boxed(),
+        Group::new("rates", "fluid", &["fluid"], k, (SubgridStressDivergence,)).boxed(),
+    ];
+    let variables = vec![Integrated::new("fluid", "v", "acc"), Integrated::new("fluid", "x", "v")];
+    let scheme =
+        Scheme::<2>::new("guide", stages, Integrator::new(IntegratorKind::Pec, variables), TimeStep::Fixed(1e-3));
+    let unread: Vec<String> = scheme.unread_properties(&[]).iter().map(ToString::to_string).collect();
+    assert_eq!(
+        unread,
+        ["`nu_t` of set `fluid` is written by `VremanViscosity` (group `eddy viscosity`) and read by nothing; \
+          is `nu_t` a misspelling of `nut`, which `EddyViscosityStress` reads?"]
+    );
+}

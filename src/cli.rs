@@ -16,8 +16,11 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Runs a benchmark case.
-    Run(RunArgs),
+    /// Runs a benchmark case: `sph run CASE [options]`; `sph run CASE --help` lists the
+    /// case's parameters with their defaults.
+    Run(RunCommand),
+    /// Lists the cases, one line each.
+    Cases,
     /// The kinetic-energy spectrum of a snapshot (a file, or the last one in a directory).
     Spectrum(SpectrumArgs),
     /// The finite-time Lyapunov exponent between two snapshots of a run.
@@ -113,39 +116,30 @@ pub struct SpectrumArgs {
     pub out: Option<PathBuf>,
 }
 
-/// `sph run`.
+/// `sph run CASE ...` as typed: the case decides which options there are, so the words are
+/// parsed by [`crate::run::parse`] once the case is known.
+#[derive(Debug, Clone, Args)]
+#[command(disable_help_flag = true)]
+pub struct RunCommand {
+    /// The case and its options.
+    #[arg(trailing_var_arg = true, allow_hyphen_values = true, num_args = 0..)]
+    pub args: Vec<String>,
+}
+
+/// The options of `sph run` that every case has; the case adds its own parameters, and sets
+/// the defaults of `--scheme` and `--tf`.
 #[derive(Debug, Clone, Args)]
 pub struct RunArgs {
-    /// The case: tgv2d.
-    pub case: String,
-    /// The scheme.
-    #[arg(long, default_value = "edac")]
+    /// The scheme: wcsph, edac, tvf, delta-plus.
+    #[arg(long)]
     pub scheme: String,
-    /// Particles per side.
-    #[arg(long, default_value_t = 50, allow_negative_numbers = true)]
-    pub nx: i64,
-    /// Reynolds number.
-    #[arg(long, default_value_t = 100.0, allow_negative_numbers = true)]
-    pub re: f64,
     /// Final time.
-    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true)]
     pub tf: f64,
     /// Smoothing kernel: cubic, quintic, wendland-c2, wendland-c4, wendland-c6, gaussian.
     #[arg(long, default_value = "quintic")]
     pub kernel: String,
-    /// h / Δx.
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
-    pub hdx: f64,
-    /// Sound speed c0 (default 10 U).
-    #[arg(long, allow_negative_numbers = true)]
-    pub c0: Option<f64>,
-    /// Random initial displacement as a fraction of Δx.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    pub perturb: f64,
-    /// Seed of the displacement.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// A fixed time step instead of the case's (PySPH's min(0.25 h/(c0+U), 0.125 h²/ν)).
+    /// A fixed time step instead of the case's.
     #[arg(long, allow_negative_numbers = true)]
     pub dt: Option<f64>,
     /// Turbulence model: none, mixing-length, smagorinsky, sps, wall-smagorinsky, wale, sigma,
@@ -156,12 +150,15 @@ pub struct RunArgs {
     /// (DualSPHysics' Δx/√d) or h.
     #[arg(long, default_value = "dx")]
     pub filter_width: String,
-    /// Mixing length L_m of the mixing-length model (default 0.1 Δ).
+    /// Mixing length L_m of the mixing-length model (default C_s Δ with C_s = 0.1).
     #[arg(long, allow_negative_numbers = true)]
     pub mixing_length: Option<f64>,
     /// Use the Bonet–Lok corrected kernel gradient for the model's velocity gradient.
     #[arg(long)]
     pub gradient_correction: bool,
+    /// The condition at the case's walls: no-slip or free-slip (cases with walls only).
+    #[arg(long)]
+    pub wall: Option<String>,
     /// Integrator: euler, pec, epec, rk2, rk4, verlet.
     #[arg(long, default_value = "pec")]
     pub integrator: String,

@@ -7,7 +7,11 @@ use sph::{cli, ftle, run, spectrum, study};
 fn main() {
     let cli = cli::Cli::parse();
     let result = match cli.command {
-        cli::Command::Run(args) => run::run(&args),
+        cli::Command::Run(command) => run::run(&command.args),
+        cli::Command::Cases => {
+            print!("{}", sph::cases::list());
+            Ok(())
+        }
         cli::Command::Spectrum(args) => spectrum::run(&args),
         cli::Command::Ftle(args) => ftle::run(&args),
         cli::Command::Study(args) => study::run(&args),

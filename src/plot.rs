@@ -6,7 +6,8 @@ use std::sync::Once;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 
-use crate::cases::tgv2d::{Diagnostics, TaylorGreen2d};
+use crate::case::History;
+use crate::cases::tgv2d::TaylorGreen2d;
 
 /// DejaVu Sans (its licence is beside it): plots render the same on every machine.
 static FONT: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
@@ -20,16 +21,20 @@ fn register_font() {
 }
 
 /// max|v| against time with the exact U e^{bt} (log scale), and the L1 error of |v|.
-pub fn tgv2d(path: &Path, history: &[Diagnostics], case: &TaylorGreen2d, scheme: &str) -> Result<(), String> {
+pub fn tgv2d(path: &Path, history: &History, case: &TaylorGreen2d, scheme: &str) -> Result<(), String> {
     register_font();
+    let (times, max_velocity) = (history.times(), history.column("max_velocity"));
+    let (exact, l1) = (history.column("max_velocity_exact"), history.column("l1_velocity"));
     let fail = |e: &dyn std::fmt::Display| format!("cannot draw {}: {e}", path.display());
     let root = BitMapBackend::new(path, (1200, 500)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| fail(&e))?;
     let (left, right) = root.split_horizontally(600);
-    let t_end = history.last().map_or(1.0, |d| d.t).max(1e-12);
-
-    let v_max = history.iter().map(|d| d.max_velocity.max(d.max_velocity_exact)).fold(0.0, f64::max) * 1.1;
-    let v_min = history.iter().map(|d| d.max_velocity.min(d.max_velocity_exact)).fold(f64::INFINITY, f64::min) * 0.9;
+    let t_end = times.last().copied().unwrap_or(1.0).max(1e-12);
+    let pairs = || max_velocity.iter().zip(&exact);
+    let v_max = pairs().map(|(v, e)| v.max(*e)).fold(0.0, f64::max) * 1.1;
+    let v_min = pairs().map(|(v, e)| v.min(*e)).fold(f64::INFINITY, f64::min) * 0.9;
+    let computed: Vec<(f64, f64)> = times.iter().copied().zip(max_velocity.iter().copied()).collect();
+    let errors: Vec<(f64, f64)> = times.iter().copied().zip(l1.iter().copied()).collect();
     let mut chart = ChartBuilder::on(&left)
         .caption(format!("tgv2d, {scheme}, nx = {}, Re = {}: max|v|", case.nx, case.re), ("sans-serif", 20))
         .margin(12)
@@ -54,13 +59,11 @@ pub fn tgv2d(path: &Path, history: &[Diagnostics], case: &TaylorGreen2d, scheme:
         .label("exact U e^(bt)")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
     chart
-        .draw_series(LineSeries::new(history.iter().map(|d| (d.t, d.max_velocity)), RED.stroke_width(2)))
+        .draw_series(LineSeries::new(computed.iter().copied(), RED.stroke_width(2)))
         .map_err(|e| fail(&e))?
         .label(scheme)
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
-    chart
-        .draw_series(history.iter().map(|d| Circle::new((d.t, d.max_velocity), 3, RED.filled())))
-        .map_err(|e| fail(&e))?;
+    chart.draw_series(computed.iter().map(|&p| Circle::new(p, 3, RED.filled()))).map_err(|e| fail(&e))?;
     chart
         .configure_series_labels()
         .background_style(WHITE)
@@ -69,7 +72,7 @@ pub fn tgv2d(path: &Path, history: &[Diagnostics], case: &TaylorGreen2d, scheme:
         .draw()
         .map_err(|e| fail(&e))?;
 
-    let l1_max = history.iter().map(|d| d.l1_velocity).fold(0.0, f64::max).max(1e-6) * 1.1;
+    let l1_max = l1.iter().copied().fold(0.0, f64::max).max(1e-6) * 1.1;
     let mut chart = ChartBuilder::on(&right)
         .caption("L1 error of |v|", ("sans-serif", 20))
         .margin(12)
@@ -84,12 +87,8 @@ pub fn tgv2d(path: &Path, history: &[Diagnostics], case: &TaylorGreen2d, scheme:
         .label_style(("sans-serif", 14))
         .draw()
         .map_err(|e| fail(&e))?;
-    chart
-        .draw_series(LineSeries::new(history.iter().map(|d| (d.t, d.l1_velocity)), RED.stroke_width(2)))
-        .map_err(|e| fail(&e))?;
-    chart
-        .draw_series(history.iter().map(|d| Circle::new((d.t, d.l1_velocity), 3, RED.filled())))
-        .map_err(|e| fail(&e))?;
+    chart.draw_series(LineSeries::new(errors.iter().copied(), RED.stroke_width(2))).map_err(|e| fail(&e))?;
+    chart.draw_series(errors.iter().map(|&p| Circle::new(p, 3, RED.filled()))).map_err(|e| fail(&e))?;
     root.present().map_err(|e| fail(&e))
 }
 

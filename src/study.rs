@@ -7,12 +7,11 @@ use std::fmt::Write as _;
 use std::fs;
 use std::path::Path;
 
-use clap::Parser;
-
-use crate::cases::tgv2d::Diagnostics;
-use crate::cli::{Cli, Command, StudyArgs};
+use crate::case::History;
+use crate::cli::StudyArgs;
+use crate::driver::Summary;
 use crate::plot::{self, Panel};
-use crate::run::{Summary, simulate_with_history};
+use crate::run::simulate_line_with_history;
 
 /// The model names, `none` (the reference run) first, then every model of the schemes.
 fn models() -> Vec<&'static str> {
@@ -24,7 +23,7 @@ struct Run {
     scheme: String,
     model: String,
     summary: Summary,
-    history: Vec<Diagnostics>,
+    history: History,
 }
 
 /// Runs `sph study`.
@@ -67,19 +66,14 @@ fn one_run(args: &StudyArgs, scheme: &str, model: &str, re: f64) -> Result<Run, 
         "sph run tgv2d --scheme {scheme} --nx {} --re {re} --tf {} --outputs {} --turbulence {model} --quiet",
         args.nx, args.tf, args.outputs
     );
-    let Command::Run(run_args) = Cli::try_parse_from(line.split_whitespace()).map_err(|e| e.to_string())?.command
-    else {
-        unreachable!("the line is a run command")
-    };
-    let (summary, history) =
-        simulate_with_history(&run_args).map_err(|e| format!("{scheme}, {model}, Re = {re}: {e}"))?;
-    Ok(Run { scheme: scheme.into(), model: model.into(), summary, history })
+    let outcome = simulate_line_with_history(&line).map_err(|e| format!("{scheme}, {model}, Re = {re}: {e}"))?;
+    Ok(Run { scheme: scheme.into(), model: model.into(), summary: outcome.summary, history: outcome.history })
 }
 
 fn write_plots(dir: &Path, schemes: &[&str], runs: &[Run], args: &StudyArgs) -> Result<(), String> {
     // Every model has its line in both figures (`none` and σ at zero ν_t too), so a model
     // keeps its colour from one figure to the other.
-    let panels = |y: &dyn Fn(&Run, &Diagnostics) -> f64, skip_first: bool| -> Vec<Panel> {
+    let panels = |y: &dyn Fn(&Run, usize) -> f64, skip_first: bool| -> Vec<Panel> {
         schemes
             .iter()
             .map(|scheme| Panel {
@@ -88,14 +82,16 @@ fn write_plots(dir: &Path, schemes: &[&str], runs: &[Run], args: &StudyArgs) -> 
                     .iter()
                     .filter(|r| r.scheme == *scheme)
                     .map(|r| {
-                        let points = r.history.iter().skip(usize::from(skip_first)).map(|d| (d.t, y(r, d))).collect();
+                        let times = r.history.times();
+                        let points = (usize::from(skip_first)..times.len()).map(|k| (times[k], y(r, k))).collect();
                         (r.model.clone(), points)
                     })
                     .collect(),
             })
             .collect()
     };
-    let mut energy = panels(&|r, d| d.kinetic_energy / r.history[0].kinetic_energy, false);
+    let mut energy =
+        panels(&|r, k| r.history.column("kinetic_energy")[k] / r.history.column("kinetic_energy")[0], false);
     // The laminar solution's E_k ∝ e^{2bt}, b = −8π²/Re.
     let decay = -8.0 * std::f64::consts::PI.powi(2) / args.re;
     let exact: Vec<(f64, f64)> =
@@ -105,31 +101,27 @@ fn write_plots(dir: &Path, schemes: &[&str], runs: &[Run], args: &StudyArgs) -> 
     }
     plot::curves(&dir.join("kinetic_energy.png"), &energy, "E_k(t) / E_k(0)")?;
     // ν_t is zero before the first step, so its curves start at the first output.
-    let nut = panels(&|_, d| d.mean_eddy_viscosity, true);
+    let nut = panels(&|r, k| r.history.column("mean_eddy_viscosity")[k], true);
     plot::curves(&dir.join("eddy_viscosity.png"), &nut, "mean ν_t")
 }
 
 /// Every run's diagnostics at every output, for plots of one's own.
 fn histories(turbulent: &[Run], laminar: &[Run]) -> String {
-    let mut out = String::from(
-        "scheme,model,re,t,kinetic_energy,max_velocity,max_velocity_exact,l1_velocity,mean_eddy_viscosity,max_eddy_viscosity\n",
-    );
+    const COLUMNS: [&str; 7] = [
+        "t",
+        "kinetic_energy",
+        "max_velocity",
+        "max_velocity_exact",
+        "l1_velocity",
+        "mean_eddy_viscosity",
+        "max_eddy_viscosity",
+    ];
+    let mut out = format!("scheme,model,re,{}\n", COLUMNS.join(","));
     for r in turbulent.iter().chain(laminar) {
-        for d in &r.history {
-            let _ = writeln!(
-                out,
-                "{},{},{},{:e},{:e},{:e},{:e},{:e},{:e},{:e}",
-                r.scheme,
-                r.model,
-                r.summary.re,
-                d.t,
-                d.kinetic_energy,
-                d.max_velocity,
-                d.max_velocity_exact,
-                d.l1_velocity,
-                d.mean_eddy_viscosity,
-                d.max_eddy_viscosity
-            );
+        let columns: Vec<Vec<f64>> = COLUMNS.iter().map(|c| r.history.column(c)).collect();
+        for k in 0..r.history.len() {
+            let cells: Vec<String> = columns.iter().map(|c| format!("{:e}", c[k])).collect();
+            let _ = writeln!(out, "{},{},{},{}", r.scheme, r.model, r.summary["re"], cells.join(","));
         }
     }
     out
@@ -157,10 +149,10 @@ fn tables(schemes: &[&str], turbulent: &[Run], laminar: &[Run], args: &StudyArgs
                 r.model,
                 energy_ratio(r),
                 100.0 * (energy_ratio(reference) - energy_ratio(r)),
-                r.summary.mean_eddy_viscosity,
-                r.summary.max_eddy_viscosity,
-                r.summary.mean_eddy_viscosity * args.re,
-                r.summary.l1_velocity_error
+                r.summary["mean_eddy_viscosity"],
+                r.summary["max_eddy_viscosity"],
+                r.summary["mean_eddy_viscosity"] * args.re,
+                r.summary["l1_velocity_error"]
             );
         }
     }
@@ -176,11 +168,11 @@ fn tables(schemes: &[&str], turbulent: &[Run], laminar: &[Run], args: &StudyArgs
                 "| {} | {} | {:.4} | {:.4} | {:+.2} % | {:.4} | {:.2e} |",
                 r.scheme,
                 r.model,
-                s.decay_rate,
-                s.decay_rate_exact,
-                100.0 * (s.decay_rate / reference.summary.decay_rate - 1.0),
-                s.l1_velocity_error,
-                s.mean_eddy_viscosity * args.laminar_re
+                s["decay_rate"],
+                s["decay_rate_exact"],
+                100.0 * (s["decay_rate"] / reference.summary["decay_rate"] - 1.0),
+                s["l1_velocity_error"],
+                s["mean_eddy_viscosity"] * args.laminar_re
             );
         }
     }
@@ -198,13 +190,13 @@ fn csv(turbulent: &[Run], laminar: &[Run]) -> String {
             "{},{},{},{:e},{:e},{:e},{:e},{:e},{:e},{:e}",
             r.scheme,
             r.model,
-            s.re,
+            s["re"],
             energy_ratio(r),
-            s.decay_rate,
-            s.decay_rate_exact,
-            s.l1_velocity_error,
-            s.mean_eddy_viscosity,
-            s.max_eddy_viscosity,
+            s["decay_rate"],
+            s["decay_rate_exact"],
+            s["l1_velocity_error"],
+            s["mean_eddy_viscosity"],
+            s["max_eddy_viscosity"],
             s.ms_per_step
         );
     }
@@ -212,7 +204,7 @@ fn csv(turbulent: &[Run], laminar: &[Run]) -> String {
 }
 
 fn energy_ratio(r: &Run) -> f64 {
-    r.summary.kinetic_energy / r.history[0].kinetic_energy
+    r.summary["kinetic_energy"] / r.history.column("kinetic_energy")[0]
 }
 
 fn find<'a>(runs: &'a [Run], scheme: &str, model: &str) -> &'a Run {

@@ -10,12 +10,11 @@ fn command(line: &str) -> Command {
 #[test]
 fn forward_and_backward_ftle_of_the_taylor_green_vortex() {
     let dir = tempfile::tempdir().unwrap();
-    let Command::Run(run) =
-        command(&format!("sph run tgv2d --scheme edac --nx 24 --tf 0.2 --outputs 2 --out {}", dir.path().display()))
-    else {
-        unreachable!()
-    };
-    sph::run::simulate(&run).unwrap();
+    sph::run::simulate_line(&format!(
+        "sph run tgv2d --scheme edac --nx 24 --tf 0.2 --outputs 2 --out {}",
+        dir.path().display()
+    ))
+    .unwrap();
     for (from, to, direction) in [(0.0, 0.2, "forward"), (0.2, 0.0, "backward")] {
         let Command::Ftle(args) = command(&format!("sph ftle {} --from {from} --to {to}", dir.path().display())) else {
             unreachable!()

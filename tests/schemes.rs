@@ -1,15 +1,11 @@
 //! Every scheme on the 2D Taylor-Green vortex: pinned numbers after a few steps, and the
 //! physics against the exact solution.
 
-use clap::Parser;
-use sph::cli::{Cli, Command};
-use sph::run::{Summary, simulate};
+use sph::driver::Summary;
+use sph::run::simulate_line;
 
 fn run(line: &str) -> Summary {
-    let Command::Run(args) = Cli::try_parse_from(line.split_whitespace()).unwrap().command else {
-        panic!("not a run command: {line}")
-    };
-    simulate(&args).unwrap()
+    simulate_line(line).unwrap_or_else(|e| panic!("{line}: {e}"))
 }
 
 /// Eight significant digits.
@@ -26,9 +22,9 @@ fn twenty_steps_of_every_scheme_are_pinned() {
         pinned += &format!(
             "{scheme}: t = {}, kinetic energy = {}, max|v| = {}, L1 |v| = {}\n",
             sig8(s.t_final),
-            sig8(s.kinetic_energy),
-            sig8(s.max_velocity),
-            sig8(s.l1_velocity_error)
+            sig8(s["kinetic_energy"]),
+            sig8(s["max_velocity"]),
+            sig8(s["l1_velocity_error"])
         );
     }
     insta::assert_snapshot!(pinned);
@@ -42,13 +38,13 @@ fn twenty_steps_of_every_scheme_are_pinned() {
 fn accuracy(scheme: &str, options: &str, tf: f64, decay_bound: f64, l1_bound: f64) {
     let s = run(&format!("sph run tgv2d --scheme {scheme} --nx 32 --re 100 --tf {tf} --outputs 20 {options}"));
     assert!(
-        s.decay_rate_error < decay_bound,
+        s["decay_rate_error"] < decay_bound,
         "{scheme} {options}: decay rate {} against {} ({:.2} %)",
-        s.decay_rate,
-        s.decay_rate_exact,
-        100.0 * s.decay_rate_error
+        s["decay_rate"],
+        s["decay_rate_exact"],
+        100.0 * s["decay_rate_error"]
     );
-    assert!(s.l1_velocity_error < l1_bound, "{scheme} {options}: L1 error {}", s.l1_velocity_error);
+    assert!(s["l1_velocity_error"] < l1_bound, "{scheme} {options}: L1 error {}", s["l1_velocity_error"]);
 }
 
 #[test]
@@ -63,8 +59,8 @@ fn edac_is_as_accurate_when_nx_is_2_mod_4() {
     // lattice to the cell corners then. Measured: 0.1 %, L1 0.024 at t = 1 (on the cell
     // centres it was 2.9 % and L1 0.127).
     let s = run("sph run tgv2d --scheme edac --nx 30 --re 100 --tf 1 --outputs 20");
-    assert!(s.decay_rate_error < 0.015, "decay rate {} ({:.2} %)", s.decay_rate, 100.0 * s.decay_rate_error);
-    assert!(s.l1_velocity_error < 0.035, "L1 error {}", s.l1_velocity_error);
+    assert!(s["decay_rate_error"] < 0.015, "decay rate {} ({:.2} %)", s["decay_rate"], 100.0 * s["decay_rate_error"]);
+    assert!(s["l1_velocity_error"] < 0.035, "L1 error {}", s["l1_velocity_error"]);
 }
 
 #[test]

@@ -14,16 +14,11 @@ fn spectrum_of(line: &str) -> Result<sph::spectrum::SpectrumSummary, String> {
 #[test]
 fn the_taylor_green_vortex_has_its_energy_in_the_first_shell() {
     let dir = tempfile::tempdir().unwrap();
-    let Command::Run(run) = Cli::try_parse_from(
-        format!("sph run tgv2d --scheme edac --nx 24 --tf 0.05 --outputs 1 --out {}", dir.path().display())
-            .split_whitespace(),
-    )
-    .unwrap()
-    .command
-    else {
-        unreachable!()
-    };
-    let summary = sph::run::simulate(&run).unwrap();
+    let summary = sph::run::simulate_line(&format!(
+        "sph run tgv2d --scheme edac --nx 24 --tf 0.05 --outputs 1 --out {}",
+        dir.path().display()
+    ))
+    .unwrap();
     for method in ["sph", "shepard", "mls", "m4"] {
         let s = spectrum_of(&format!("sph spectrum {} --method {method} --grid 32", dir.path().display())).unwrap();
         // The vortex is the mode (1, 1): |k| = √2 Δk, shell 1. Its energy is ½⟨|u|²⟩.
@@ -34,7 +29,7 @@ fn the_taylor_green_vortex_has_its_energy_in_the_first_shell() {
         // M4' on a grid as fine as the particles keeps it (measured +0.8 %); the kernel rules
         // smooth the vortex with the kernel, support 3h = 1.1 / |k| here, and lose a few
         // per cent of its energy (measured −6.4 % for SPH, Shepard and MLS alike).
-        let ratio = s.total_energy / summary.kinetic_energy;
+        let ratio = s.total_energy / summary["kinetic_energy"];
         if method == "m4" {
             assert!((ratio - 1.0).abs() < 0.02, "{method}: {ratio}");
         } else {

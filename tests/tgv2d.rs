@@ -2,17 +2,8 @@
 
 use std::path::Path;
 
-use clap::Parser;
-use sph::cli::{Cli, Command, RunArgs};
-use sph::run::simulate;
+use sph::run::simulate_line as simulate;
 use sph_runtime::io::read_snapshot;
-
-fn args(line: &str) -> RunArgs {
-    let Command::Run(args) = Cli::try_parse_from(line.split_whitespace()).unwrap().command else {
-        panic!("not a run command: {line}")
-    };
-    args
-}
 
 /// The final snapshot of a run directory: the one with the largest step count.
 fn last_snapshot(dir: &Path) -> std::path::PathBuf {
@@ -29,7 +20,7 @@ fn last_snapshot(dir: &Path) -> std::path::PathBuf {
 fn a_restarted_run_ends_bit_identical_to_an_uninterrupted_one() {
     let whole = tempfile::tempdir().unwrap();
     let base = "sph run tgv2d --scheme wcsph --nx 16 --re 100 --tf 0.02 --outputs 2";
-    simulate(&args(&format!("{base} --out {}", whole.path().display()))).unwrap();
+    simulate(&format!("{base} --out {}", whole.path().display())).unwrap();
     // The snapshot at t = 0.01, half way.
     let mut files: Vec<_> = std::fs::read_dir(whole.path())
         .unwrap()
@@ -45,7 +36,7 @@ fn a_restarted_run_ends_bit_identical_to_an_uninterrupted_one() {
     let _ = info;
     let resumed = tempfile::tempdir().unwrap();
     let summary =
-        simulate(&args(&format!("{base} --out {} --restart {}", resumed.path().display(), middle.display()))).unwrap();
+        simulate(&format!("{base} --out {} --restart {}", resumed.path().display(), middle.display())).unwrap();
     let (a, info_a) = read_snapshot::<2>(last_snapshot(whole.path())).unwrap();
     let (b, info_b) = read_snapshot::<2>(last_snapshot(resumed.path())).unwrap();
     assert_eq!(info_a, info_b);
@@ -61,7 +52,7 @@ fn a_restarted_run_ends_bit_identical_to_an_uninterrupted_one() {
 fn a_restarted_run_without_a_skin_ends_bit_identical_too() {
     let whole = tempfile::tempdir().unwrap();
     let base = "sph run tgv2d --scheme edac --nx 16 --re 100 --tf 0.02 --outputs 2 --skin 0";
-    simulate(&args(&format!("{base} --out {}", whole.path().display()))).unwrap();
+    simulate(&format!("{base} --out {}", whole.path().display())).unwrap();
     let middle = std::fs::read_dir(whole.path())
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -70,7 +61,7 @@ fn a_restarted_run_without_a_skin_ends_bit_identical_too() {
         })
         .unwrap();
     let resumed = tempfile::tempdir().unwrap();
-    simulate(&args(&format!("{base} --out {} --restart {}", resumed.path().display(), middle.display()))).unwrap();
+    simulate(&format!("{base} --out {} --restart {}", resumed.path().display(), middle.display())).unwrap();
     let (a, _) = read_snapshot::<2>(last_snapshot(whole.path())).unwrap();
     let (b, _) = read_snapshot::<2>(last_snapshot(resumed.path())).unwrap();
     assert!(a == b, "the restarted run differs from the uninterrupted one");
@@ -96,11 +87,11 @@ fn bad_arguments_are_one_line_errors() {
         ),
     ];
     for (line, message) in cases {
-        let err = simulate(&args(line)).unwrap_err();
+        let err = simulate(line).unwrap_err();
         assert_eq!(err, message, "{line}");
         assert!(!err.contains('\n'));
     }
-    let err = simulate(&args("sph run tgv2d --out /proc/no-such-dir/out")).unwrap_err();
+    let err = simulate("sph run tgv2d --out /proc/no-such-dir/out").unwrap_err();
     assert!(err.starts_with("--out /proc/no-such-dir/out: cannot write there:"), "{err}");
 }
 
@@ -108,10 +99,10 @@ fn bad_arguments_are_one_line_errors() {
 fn a_blow_up_names_step_time_set_and_property_and_keeps_the_last_snapshot() {
     let dir = tempfile::tempdir().unwrap();
     // A time step fifty times the stable one: the run blows up within a few steps.
-    let err = simulate(&args(&format!(
+    let err = simulate(&format!(
         "sph run tgv2d --scheme wcsph --nx 16 --tf 5 --dt 0.05 --outputs 100 --out {}",
         dir.path().display()
-    )))
+    ))
     .unwrap_err();
     assert!(err.starts_with("step "), "{err}");
     assert!(err.contains("of set `fluid` moved") && err.contains("the run has blown up"), "{err}");

@@ -3,13 +3,10 @@
 
 use clap::Parser;
 use sph::cli::{Cli, Command};
-use sph::run::{Summary, simulate};
+use sph::driver::Summary;
 
 fn try_run(line: &str) -> Result<Summary, String> {
-    let Command::Run(args) = Cli::try_parse_from(line.split_whitespace()).unwrap().command else {
-        panic!("not a run command: {line}")
-    };
-    simulate(&args)
+    sph::run::simulate_line(line)
 }
 
 fn run(line: &str) -> Summary {
@@ -33,9 +30,9 @@ fn twenty_steps_of_every_model_are_pinned() {
         assert_eq!(s.steps, 20);
         pinned += &format!(
             "{model}: mean nu_t = {}, max nu_t = {}, kinetic energy = {}\n",
-            sig8(s.mean_eddy_viscosity),
-            sig8(s.max_eddy_viscosity),
-            sig8(s.kinetic_energy)
+            sig8(s["mean_eddy_viscosity"]),
+            sig8(s["max_eddy_viscosity"]),
+            sig8(s["kinetic_energy"])
         );
     }
     insta::assert_snapshot!(pinned);
@@ -50,17 +47,17 @@ fn every_scheme_takes_every_model() {
         for model in MODELS {
             let s =
                 run(&format!("sph run tgv2d --scheme {scheme} --nx 16 --re 10000 --max-steps 5 --turbulence {model}"));
-            assert_eq!(s.turbulence, model);
+            assert_eq!(s.label("turbulence").unwrap(), model);
             if model == "sigma" {
-                assert_eq!(s.max_eddy_viscosity, 0.0, "{scheme}");
-                assert_eq!(s.kinetic_energy, laminar.kinetic_energy, "{scheme}: σ should change nothing in 2D");
+                assert_eq!(s["max_eddy_viscosity"], 0.0, "{scheme}");
+                assert_eq!(s["kinetic_energy"], laminar["kinetic_energy"], "{scheme}: σ should change nothing in 2D");
             } else {
-                assert!(s.mean_eddy_viscosity > 0.0, "{scheme} {model}: ν_t = {}", s.mean_eddy_viscosity);
+                assert!(s["mean_eddy_viscosity"] > 0.0, "{scheme} {model}: ν_t = {}", s["mean_eddy_viscosity"]);
                 assert!(
-                    s.kinetic_energy < laminar.kinetic_energy,
+                    s["kinetic_energy"] < laminar["kinetic_energy"],
                     "{scheme} {model}: {} against {}",
-                    s.kinetic_energy,
-                    laminar.kinetic_energy
+                    s["kinetic_energy"],
+                    laminar["kinetic_energy"]
                 );
             }
         }
@@ -74,10 +71,10 @@ fn the_filter_width_scales_the_eddy_viscosity() {
     let line = "sph run tgv2d --scheme edac --nx 16 --re 10000 --max-steps 1 --turbulence smagorinsky";
     let dx = run(line);
     let dualsphysics = run(&format!("{line} --filter-width dx-sqrt-d"));
-    let ratio = dualsphysics.mean_eddy_viscosity / dx.mean_eddy_viscosity;
+    let ratio = dualsphysics["mean_eddy_viscosity"] / dx["mean_eddy_viscosity"];
     assert!((ratio - 0.5).abs() < 1e-5, "ratio {ratio}");
     let h = run(&format!("{line} --filter-width h --hdx 1.5"));
-    assert!(h.mean_eddy_viscosity > dx.mean_eddy_viscosity, "Δ = h = 1.5 Δx should give more");
+    assert!(h["mean_eddy_viscosity"] > dx["mean_eddy_viscosity"], "Δ = h = 1.5 Δx should give more");
 }
 
 #[test]
@@ -86,7 +83,7 @@ fn the_corrected_gradient_and_the_mixing_length_are_settings() {
     let plain = run(&format!("{line} --turbulence smagorinsky"));
     let corrected = run(&format!("{line} --turbulence smagorinsky --gradient-correction"));
     // On the periodic lattice the correction changes the gradient only a little.
-    let change = (corrected.mean_eddy_viscosity / plain.mean_eddy_viscosity - 1.0).abs();
+    let change = (corrected["mean_eddy_viscosity"] / plain["mean_eddy_viscosity"] - 1.0).abs();
     assert!(change > 0.0 && change < 0.05, "relative change {change}");
     // ν_t = L_m² ‖S‖: doubling L_m multiplies ν_t by 4 at the first evaluation.
     let one = run(
@@ -95,7 +92,7 @@ fn the_corrected_gradient_and_the_mixing_length_are_settings() {
     let two = run(
         "sph run tgv2d --scheme edac --nx 16 --re 10000 --max-steps 1 --turbulence mixing-length --mixing-length 0.002",
     );
-    let ratio = two.mean_eddy_viscosity / one.mean_eddy_viscosity;
+    let ratio = two["mean_eddy_viscosity"] / one["mean_eddy_viscosity"];
     assert!((ratio - 4.0).abs() < 1e-5, "ratio {ratio}");
 }
 

@@ -2,7 +2,7 @@
 //! (a misspelt property name in a scheme or an equation would show here), and the guide's
 //! model, which writes `nu_t`, on the library's stress, which reads `nut`.
 
-use schemes::{FluidParameters, SchemeName, Turbulence, TurbulenceModel};
+use schemes::{FluidParameters, SchemeName, Turbulence, TurbulenceModel, WallCondition};
 use sph_runtime::Tensor;
 use sph_runtime::integrator::IntegratorKind;
 use sph_runtime::kernel::QuinticSpline;
@@ -20,7 +20,7 @@ fn turbulence_options() -> Vec<Option<Turbulence>> {
 }
 
 /// The Taylor-Green vortex's parameters at nx = 32, Re = 100.
-fn parameters(turbulence: Option<Turbulence>) -> FluidParameters {
+fn parameters() -> FluidParameters {
     let dx = 1.0 / 32.0;
     FluidParameters {
         fluid: "fluid".into(),
@@ -28,33 +28,27 @@ fn parameters(turbulence: Option<Turbulence>) -> FluidParameters {
         c0: 10.0,
         nu: 0.01,
         background_pressure: 100.0,
+        artificial_viscosity: 0.0,
         velocity_scale: 1.0,
         dx,
         h: dx,
+        body_force: Vec::new(),
+        solids: Vec::new(),
+        wall: WallCondition::NoSlip,
+        free_surface: false,
         integrator: IntegratorKind::Pec,
         time_step: TimeStep::Fixed(0.25 * dx / 11.0),
-        turbulence,
     }
 }
 
 #[test]
-fn the_schemes_leave_only_the_sound_speed_of_wcsph_unread() {
+fn the_schemes_leave_nothing_unread() {
     for name in SchemeName::ALL {
         for turbulence in turbulence_options() {
             let label = format!("{name} with {turbulence:?}");
-            let scheme = schemes::build::<2, _>(name, &parameters(turbulence), QuinticSpline);
+            let scheme = schemes::build::<2, _>(name, &parameters(), QuinticSpline, turbulence.as_ref());
             let unread: Vec<String> = scheme.unread_properties(&[]).iter().map(ToString::to_string).collect();
-            // WCSPH's Tait equation writes the sound speed for the artificial viscosity, which
-            // the scheme (Morris' viscosity) does not take.
-            let expected = match name {
-                SchemeName::Wcsph => vec![
-                    "`cs` of set `fluid` is written by `TaitEquationOfState` (group `equation of state`) \
-                     and read by nothing"
-                        .to_string(),
-                ],
-                _ => vec![],
-            };
-            assert_eq!(unread, expected, "{label}");
+            assert!(unread.is_empty(), "{label}: {unread:?}");
         }
     }
 }

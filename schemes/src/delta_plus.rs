@@ -11,36 +11,23 @@
 use equations::basic::{ContinuityEquation, LinearEquationOfState, MorrisViscosity, PressureGradient};
 use equations::delta::{ApplyShifting, DeltaPlusShifting, DeltaSphDensityDiffusion};
 use equations::gradient::{CorrectedKernelGradient, CorrectionMatrix, DensityGradient};
-use sph_runtime::dsl::{Equation, Group};
+use sph_runtime::Kernel;
+use sph_runtime::dsl::Group;
 use sph_runtime::solver::Scheme;
-use sph_runtime::{Kernel, PropertyKind};
 
-use crate::FluidParameters;
+use crate::{FluidParameters, Model};
 
-/// The properties the scheme writes, besides the case's x, v, m, h, rho, p.
-pub const PROPERTIES: &[(&str, PropertyKind)] = &[
-    ("arho", PropertyKind::Scalar),
-    ("acc", PropertyKind::Vector),
-    ("lmat", PropertyKind::Tensor),
-    ("gradrho", PropertyKind::Vector),
-    ("shift", PropertyKind::Vector),
-];
-
-/// The scheme; `cfl` and `mach` scale the shifting (Sun et al. 2017, eq. 26).
-pub fn scheme<const D: usize, K: Kernel<D>, F: Equation<D> + 'static>(
-    p: &FluidParameters,
-    kernel: K,
-    force: F,
-    cfl: f64,
-    mach: f64,
-) -> Scheme<D> {
+/// The scheme; the Courant and Mach numbers of `p` scale the shifting (Sun et al. 2017,
+/// eq. 26).
+pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, kernel: K, model: &M) -> Scheme<D> {
+    let (cfl, mach) = (p.courant_number(), p.mach_number());
     let fluid = p.fluid.as_str();
     let mut stages = vec![
         Group::new("equation of state", fluid, &[], kernel, (LinearEquationOfState::new(p.rho0, p.c0),)).boxed(),
         Group::new("correction matrix", fluid, &[fluid], kernel, (CorrectionMatrix,)).boxed(),
         Group::new("density gradient", fluid, &[fluid], kernel, (CorrectedKernelGradient, DensityGradient)).boxed(),
     ];
-    stages.extend(crate::turbulence::stages(p, kernel));
+    stages.extend(model.stages(p, kernel));
     stages.push(
         Group::new(
             "rates",
@@ -53,7 +40,7 @@ pub fn scheme<const D: usize, K: Kernel<D>, F: Equation<D> + 'static>(
                 PressureGradient,
                 MorrisViscosity { nu: p.nu },
                 DeltaPlusShifting::new(&kernel, p.dx, p.h, cfl, mach),
-                force,
+                model.rates(p),
             ),
         )
         .boxed(),

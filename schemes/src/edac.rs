@@ -9,33 +9,18 @@
 use equations::basic::SummationDensity;
 use equations::edac::{AveragePressure, EdacPressureEvolution, EdacPressureGradient};
 use equations::tvf::{TvfArtificialStress, TvfViscosity};
-use sph_runtime::dsl::{Equation, Group};
+use sph_runtime::Kernel;
+use sph_runtime::dsl::Group;
 use sph_runtime::integrator::{Integrated, Integrator};
 use sph_runtime::solver::Scheme;
-use sph_runtime::{Kernel, PropertyKind};
 
-use crate::FluidParameters;
-
-/// The properties the scheme writes, besides the case's x, v, m, h, rho, p.
-pub const PROPERTIES: &[(&str, PropertyKind)] = &[
-    ("V", PropertyKind::Scalar),
-    ("pavg", PropertyKind::Scalar),
-    ("nnbr", PropertyKind::Scalar),
-    ("ap", PropertyKind::Scalar),
-    ("acc", PropertyKind::Vector),
-    ("acchat", PropertyKind::Vector),
-    ("vhat", PropertyKind::Vector),
-];
+use crate::{FluidParameters, Model};
 
 /// The scheme.
-pub fn scheme<const D: usize, K: Kernel<D>, F: Equation<D> + 'static>(
-    p: &FluidParameters,
-    kernel: K,
-    force: F,
-) -> Scheme<D> {
+pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, kernel: K, model: &M) -> Scheme<D> {
     let fluid = p.fluid.as_str();
     let mut stages = vec![Group::new("density", fluid, &[fluid], kernel, (SummationDensity, AveragePressure)).boxed()];
-    stages.extend(crate::turbulence::stages(p, kernel));
+    stages.extend(model.stages(p, kernel));
     stages.push(
         Group::new(
             "rates",
@@ -47,7 +32,7 @@ pub fn scheme<const D: usize, K: Kernel<D>, F: Equation<D> + 'static>(
                 TvfViscosity { nu: p.nu },
                 TvfArtificialStress,
                 EdacPressureEvolution::new(p.c0, p.h),
-                force,
+                model.rates(p),
             ),
         )
         .boxed(),

@@ -1,47 +1,62 @@
 //! SPH schemes: ordered equation groups, an integrator and a time-step rule, selectable by
-//! name, each with any of the turbulence models. One file per scheme, assembled from small
-//! functions.
+//! name, each with any model that plugs in through [`Model`] (the built-in eddy-viscosity
+//! models, or a user's own). One file per scheme, assembled from small functions; each
+//! scheme's rustdoc lists its groups and integrated variables.
 #![deny(missing_docs)]
 
-mod delta_plus;
-mod edac;
+pub mod delta_plus;
+pub mod edac;
+mod model;
 mod name;
 mod parameters;
 mod turbulence;
-mod tvf;
-mod wcsph;
+pub mod tvf;
+pub mod wcsph;
 
+pub use model::{Laminar, Model};
 pub use name::SchemeName;
-pub use parameters::FluidParameters;
-pub use turbulence::{FilterWidth, SubgridForce, Turbulence, TurbulenceModel};
+pub use parameters::{FluidParameters, WallCondition};
+pub use turbulence::{EddyViscosity, FilterWidth, SubgridForce, Turbulence, TurbulenceModel};
 
 use equations::turbulence::{McgEddyViscosity, SubgridStressDivergence};
-use sph_runtime::dsl::{Equation, Nothing};
+use sph_runtime::Kernel;
 use sph_runtime::solver::Scheme;
-use sph_runtime::{Kernel, ParticleSet, Result};
 
-/// The scheme `name` on the set `fluid` of `parameters`, with `kernel` and the parameters'
-/// turbulence model. Check the pair first with [`check`].
-pub fn build<const D: usize, K: Kernel<D>>(name: SchemeName, parameters: &FluidParameters, kernel: K) -> Scheme<D> {
-    match parameters.turbulence.as_ref().map(|t| t.model.force()) {
-        None => build_with(name, parameters, kernel, Nothing),
-        Some(SubgridForce::StressDivergence) => build_with(name, parameters, kernel, SubgridStressDivergence),
-        Some(SubgridForce::MonaghanClearyGingold) => build_with(name, parameters, kernel, McgEddyViscosity),
-    }
-}
-
-/// The scheme with `force` added to its momentum group.
-fn build_with<const D: usize, K: Kernel<D>, F: Equation<D> + 'static>(
+/// The scheme `name` with `kernel` and the built-in eddy-viscosity model `turbulence`, if
+/// any. Check the pair first with [`check`].
+pub fn build<const D: usize, K: Kernel<D>>(
     name: SchemeName,
     p: &FluidParameters,
     kernel: K,
-    force: F,
+    turbulence: Option<&Turbulence>,
+) -> Scheme<D> {
+    let Some(turbulence) = turbulence else {
+        return build_with(name, p, kernel, &Laminar);
+    };
+    let turbulence = turbulence.clone();
+    match turbulence.model.force() {
+        SubgridForce::StressDivergence => {
+            build_with(name, p, kernel, &EddyViscosity { turbulence, force: SubgridStressDivergence })
+        }
+        SubgridForce::MonaghanClearyGingold => {
+            build_with(name, p, kernel, &EddyViscosity { turbulence, force: McgEddyViscosity })
+        }
+    }
+}
+
+/// The scheme `name` with `kernel` and any `model`: a user's model goes into a built-in
+/// scheme through this.
+pub fn build_with<const D: usize, K: Kernel<D>, M: Model<D>>(
+    name: SchemeName,
+    p: &FluidParameters,
+    kernel: K,
+    model: &M,
 ) -> Scheme<D> {
     match name {
-        SchemeName::Wcsph => wcsph::scheme(p, kernel, force),
-        SchemeName::Edac => edac::scheme(p, kernel, force),
-        SchemeName::Tvf => tvf::scheme(p, kernel, force),
-        SchemeName::DeltaPlus => delta_plus::scheme(p, kernel, force, p.courant_number(), p.mach_number()),
+        SchemeName::Wcsph => wcsph::scheme(p, kernel, model),
+        SchemeName::Edac => edac::scheme(p, kernel, model),
+        SchemeName::Tvf => tvf::scheme(p, kernel, model),
+        SchemeName::DeltaPlus => delta_plus::scheme(p, kernel, model),
     }
 }
 
@@ -61,26 +76,4 @@ pub fn check(name: SchemeName, turbulence: Option<&Turbulence>) -> std::result::
         turbulence.model,
         if names.is_empty() { "none".to_string() } else { names.join(", ") }
     ))
-}
-
-/// Adds to a fluid set every property the scheme and its turbulence model use (zeros), so
-/// that a case only sets the physical ones (x, v, m, h, rho, p).
-pub fn add_properties<const D: usize>(
-    name: SchemeName,
-    turbulence: Option<&Turbulence>,
-    set: &mut ParticleSet<D>,
-) -> Result<()> {
-    let properties = match name {
-        SchemeName::Wcsph => wcsph::PROPERTIES,
-        SchemeName::Edac => edac::PROPERTIES,
-        SchemeName::Tvf => tvf::PROPERTIES,
-        SchemeName::DeltaPlus => delta_plus::PROPERTIES,
-    };
-    for (property, kind) in properties {
-        set.add_property(property, *kind)?;
-    }
-    for (property, kind) in turbulence.map(Turbulence::properties).unwrap_or_default() {
-        set.add_property(property, kind)?;
-    }
-    Ok(())
 }

@@ -1,11 +1,15 @@
 //! The physical and numerical parameters every scheme takes.
 
+use std::fmt;
+use std::str::FromStr;
+
+use sph_runtime::Vector;
 use sph_runtime::integrator::IntegratorKind;
 use sph_runtime::solver::TimeStep;
 
-use crate::Turbulence;
+use crate::name::by_name;
 
-/// What a scheme needs to know about the fluid and the discretisation.
+/// What a scheme needs to know about the fluid, its boundaries and the discretisation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FluidParameters {
     /// The fluid particle set.
@@ -19,18 +23,29 @@ pub struct FluidParameters {
     /// Background pressure of the transport-velocity schemes (p_b = ρ0 c0² in PySPH's
     /// Taylor-Green example).
     pub background_pressure: f64,
+    /// The coefficient α of Monaghan's artificial viscosity in the continuity schemes
+    /// (wcsph, delta-plus), 0 for none; free-surface flows take 0.02-0.1.
+    pub artificial_viscosity: f64,
     /// The flow's velocity scale U (for the Mach number U/c0).
     pub velocity_scale: f64,
     /// Particle spacing Δx.
     pub dx: f64,
     /// Smoothing length h.
     pub h: f64,
+    /// The body force per unit mass g (gravity, or the force that drives a channel), one
+    /// component per axis; empty for none.
+    pub body_force: Vec<f64>,
+    /// The solid particle sets (fixed walls and moving bodies), on which the scheme imposes
+    /// its wall condition; empty for a flow without walls.
+    pub solids: Vec<String>,
+    /// The condition the fluid sees at the solids.
+    pub wall: WallCondition,
+    /// True when the fluid has a free surface (no particles beyond it).
+    pub free_surface: bool,
     /// The integrator.
     pub integrator: IntegratorKind,
     /// The time-step rule.
     pub time_step: TimeStep,
-    /// The turbulence model, if any.
-    pub turbulence: Option<Turbulence>,
 }
 
 impl FluidParameters {
@@ -46,5 +61,47 @@ impl FluidParameters {
             TimeStep::Fixed(dt) => (self.c0 + self.velocity_scale) * dt / self.h,
             TimeStep::Adaptive { cfl, .. } => *cfl,
         }
+    }
+
+    /// The body force as a vector of `D` components (zero when there is none).
+    pub fn body_force<const D: usize>(&self) -> Vector<D> {
+        Vector::from_fn(|k, _| self.body_force.get(k).copied().unwrap_or(0.0))
+    }
+}
+
+/// The condition a fluid sees at a solid wall.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum WallCondition {
+    /// No slip: the viscous term sees the extrapolated ghost velocity 2 v_w − ṽ (Adami, Hu
+    /// & Adams 2012).
+    #[default]
+    NoSlip,
+    /// Free slip: no viscous interaction with the wall.
+    FreeSlip,
+}
+
+impl WallCondition {
+    /// Every condition.
+    pub const ALL: [WallCondition; 2] = [WallCondition::NoSlip, WallCondition::FreeSlip];
+
+    /// The name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            WallCondition::NoSlip => "no-slip",
+            WallCondition::FreeSlip => "free-slip",
+        }
+    }
+}
+
+impl fmt::Display for WallCondition {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for WallCondition {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        by_name(s, &WallCondition::ALL, WallCondition::name, "wall condition", "the conditions are")
     }
 }

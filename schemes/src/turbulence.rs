@@ -9,11 +9,11 @@ use equations::gradient::{CorrectedKernelGradient, CorrectionMatrix, VelocityGra
 use equations::turbulence::{
     EddyViscosityStress, MixingLength, Sigma, Smagorinsky, SpsStress, Wale, WallDampedSmagorinsky, WallDistance,
 };
+use sph_runtime::Kernel;
 use sph_runtime::dsl::{Equation, Group, Nothing, Stage};
-use sph_runtime::{Kernel, PropertyKind};
 
-use crate::FluidParameters;
 use crate::name::by_name;
+use crate::{FluidParameters, Model};
 
 /// The eddy-viscosity models, by their names on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -152,49 +152,55 @@ pub struct Turbulence {
     /// Whether the velocity gradient uses the Bonet–Lok corrected kernel gradient
     /// (2.110-2.111), exact for linear fields, at the cost of one more sweep.
     pub corrected_gradient: bool,
-    /// The wall particle set d_wall is measured to, for the wall-damped model.
-    pub wall: Option<String>,
 }
 
 impl Turbulence {
-    /// `model` with the default settings: Δ = Δx, plain gradient, no wall.
+    /// `model` with the default settings: Δ = Δx, plain gradient.
     pub fn new(model: TurbulenceModel) -> Self {
-        Turbulence {
-            model,
-            filter_width: FilterWidth::default(),
-            mixing_length: None,
-            corrected_gradient: false,
-            wall: None,
-        }
-    }
-
-    /// The properties the model's stages write on the fluid.
-    pub fn properties(&self) -> Vec<(&'static str, PropertyKind)> {
-        let mut properties = vec![("gradv", PropertyKind::Tensor), ("nut", PropertyKind::Scalar)];
-        if self.model.force() == SubgridForce::StressDivergence {
-            properties.push(("tau", PropertyKind::Tensor));
-        }
-        if self.corrected_gradient {
-            properties.push(("lmat", PropertyKind::Tensor));
-        }
-        if self.model == TurbulenceModel::WallSmagorinsky {
-            properties.push(("wall_distance", PropertyKind::Scalar));
-        }
-        properties
+        Turbulence { model, filter_width: FilterWidth::default(), mixing_length: None, corrected_gradient: false }
     }
 }
 
-/// The stages of the fluid's turbulence model, none without one: [d_wall,] [correction,]
-/// then one sweep of the velocity gradient with ν_t and τ in its `post_loop`.
-pub fn stages<const D: usize, K: Kernel<D>>(p: &FluidParameters, kernel: K) -> Vec<Box<dyn Stage<D>>> {
-    let Some(turbulence) = &p.turbulence else {
-        return Vec::new();
-    };
+/// An eddy-viscosity model as a [`Model`] of a scheme: its stages compute ν_t and the
+/// sub-particle stress, and `force` (the stress divergence, or the Monaghan–Cleary–Gingold
+/// term) goes into the rates group.
+#[derive(Debug, Clone)]
+pub struct EddyViscosity<F> {
+    /// The model and its settings.
+    pub turbulence: Turbulence,
+    /// The force of its stress.
+    pub force: F,
+}
+
+impl<const D: usize, F: Equation<D> + Clone + 'static> Model<D> for EddyViscosity<F> {
+    type Rates = F;
+
+    fn name(&self) -> String {
+        self.turbulence.model.name().into()
+    }
+
+    fn stages<K: Kernel<D>>(&self, p: &FluidParameters, kernel: K) -> Vec<Box<dyn Stage<D>>> {
+        stages(&self.turbulence, p, kernel)
+    }
+
+    fn rates(&self, _: &FluidParameters) -> F {
+        self.force.clone()
+    }
+}
+
+/// The stages of the fluid's turbulence model: [d_wall,] [correction,] then one sweep of the
+/// velocity gradient with ν_t and τ in its `post_loop`. The wall distance is measured to the
+/// solids of `p` (beyond reach without any).
+fn stages<const D: usize, K: Kernel<D>>(
+    turbulence: &Turbulence,
+    p: &FluidParameters,
+    kernel: K,
+) -> Vec<Box<dyn Stage<D>>> {
     let fluid = p.fluid.as_str();
     let delta = turbulence.filter_width.width(p.dx, p.h, D);
     let mut stages = Vec::new();
     if turbulence.model == TurbulenceModel::WallSmagorinsky {
-        let walls: Vec<&str> = turbulence.wall.iter().map(String::as_str).collect();
+        let walls: Vec<&str> = p.solids.iter().map(String::as_str).collect();
         let beyond = WallDistance { beyond: kernel.support(p.h) };
         stages.push(Group::new("wall distance", fluid, &walls, kernel, (beyond,)).boxed());
     }

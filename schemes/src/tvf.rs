@@ -6,39 +6,32 @@
 
 use equations::basic::{LinearEquationOfState, SummationDensity};
 use equations::tvf::{TvfArtificialStress, TvfPressureGradient, TvfViscosity};
-use sph_runtime::dsl::{Equation, Group};
+use sph_runtime::Kernel;
+use sph_runtime::dsl::Group;
 use sph_runtime::solver::Scheme;
-use sph_runtime::{Kernel, PropertyKind};
 
-use crate::FluidParameters;
-
-/// The properties the scheme writes, besides the case's x, v, m, h, rho, p.
-pub const PROPERTIES: &[(&str, PropertyKind)] = &[
-    ("V", PropertyKind::Scalar),
-    ("acc", PropertyKind::Vector),
-    ("acchat", PropertyKind::Vector),
-    ("vhat", PropertyKind::Vector),
-];
+use crate::{FluidParameters, Model};
 
 /// The scheme.
-pub fn scheme<const D: usize, K: Kernel<D>, F: Equation<D> + 'static>(
-    p: &FluidParameters,
-    kernel: K,
-    force: F,
-) -> Scheme<D> {
+pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, kernel: K, model: &M) -> Scheme<D> {
     let fluid = p.fluid.as_str();
     let mut stages = vec![
         Group::new("density", fluid, &[fluid], kernel, (SummationDensity,)).boxed(),
         Group::new("equation of state", fluid, &[], kernel, (LinearEquationOfState::new(p.rho0, p.c0),)).boxed(),
     ];
-    stages.extend(crate::turbulence::stages(p, kernel));
+    stages.extend(model.stages(p, kernel));
     stages.push(
         Group::new(
             "rates",
             fluid,
             &[fluid],
             kernel,
-            (TvfPressureGradient { pb: p.background_pressure }, TvfViscosity { nu: p.nu }, TvfArtificialStress, force),
+            (
+                TvfPressureGradient { pb: p.background_pressure },
+                TvfViscosity { nu: p.nu },
+                TvfArtificialStress,
+                model.rates(p),
+            ),
         )
         .boxed(),
     );

@@ -2,39 +2,35 @@
 //! state (2.1), the continuity equation (2.2), the symmetric pressure gradient (2.34) and
 //! Morris' laminar viscosity (2.52), integrated in x, v and ρ.
 
-use equations::basic::{ContinuityEquation, MorrisViscosity, PressureGradient, TaitEquationOfState};
-use sph_runtime::dsl::{Equation, Group};
+use equations::basic::{
+    ContinuityEquation, MonaghanArtificialViscosity, MorrisViscosity, PressureGradient, TaitEquationOfState,
+};
+use sph_runtime::Kernel;
+use sph_runtime::dsl::Group;
 use sph_runtime::integrator::{Integrated, Integrator};
 use sph_runtime::solver::Scheme;
-use sph_runtime::{Kernel, PropertyKind};
 
-use crate::FluidParameters;
-
-/// The properties the scheme writes, besides the case's x, v, m, h, rho.
-pub const PROPERTIES: &[(&str, PropertyKind)] = &[
-    ("p", PropertyKind::Scalar),
-    ("cs", PropertyKind::Scalar),
-    ("arho", PropertyKind::Scalar),
-    ("acc", PropertyKind::Vector),
-];
+use crate::{FluidParameters, Model};
 
 /// The scheme.
-pub fn scheme<const D: usize, K: Kernel<D>, F: Equation<D> + 'static>(
-    p: &FluidParameters,
-    kernel: K,
-    force: F,
-) -> Scheme<D> {
+pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, kernel: K, model: &M) -> Scheme<D> {
     let fluid = p.fluid.as_str();
     let mut stages =
         vec![Group::new("equation of state", fluid, &[], kernel, (TaitEquationOfState::new(p.rho0, p.c0),)).boxed()];
-    stages.extend(crate::turbulence::stages(p, kernel));
+    stages.extend(model.stages(p, kernel));
     stages.push(
         Group::new(
             "rates",
             fluid,
             &[fluid],
             kernel,
-            (ContinuityEquation, PressureGradient, MorrisViscosity { nu: p.nu }, force),
+            (
+                ContinuityEquation,
+                PressureGradient,
+                MorrisViscosity { nu: p.nu },
+                MonaghanArtificialViscosity::new(p.artificial_viscosity),
+                model.rates(p),
+            ),
         )
         .boxed(),
     );

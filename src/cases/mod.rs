@@ -1,3 +1,53 @@
-//! The benchmark cases of survey chapter 3.
+//! The benchmark cases of survey chapter 3, one file each, and the list the command line
+//! picks them from. Adding a case is a file here and a line in [`ALL`]; the run driver does
+//! not change.
 
 pub mod tgv2d;
+
+use crate::case::{Parameter, Values};
+use crate::driver::Outcome;
+use crate::run::Launch;
+
+/// A case as the command line knows it: its name, what it is, its parameters and how to run
+/// it with the schemes of the command line.
+pub struct CaseEntry {
+    /// The name on the command line.
+    pub name: &'static str,
+    /// One line: what the case is and what it is compared with.
+    pub about: &'static str,
+    /// Its dimension.
+    pub dimension: usize,
+    /// Its parameters, with their defaults.
+    pub parameters: &'static [Parameter],
+    /// The scheme it runs with unless told otherwise.
+    pub default_scheme: &'static str,
+    /// The final time it runs to unless told otherwise.
+    pub default_tf: &'static str,
+    /// Builds the case from the values of its parameters and runs it.
+    pub launch: fn(&Values, &Launch) -> Result<Outcome, String>,
+}
+
+/// Every case, in the order `sph cases` lists them.
+pub const ALL: &[CaseEntry] = &[CaseEntry {
+    name: "tgv2d",
+    about: "2D Taylor-Green vortex, periodic: decay of max|v| against the exact solution",
+    dimension: 2,
+    parameters: &tgv2d::PARAMETERS,
+    default_scheme: "edac",
+    default_tf: "2",
+    launch: |values, launch| crate::run::launch(&tgv2d::TaylorGreen2d::from_values(values)?, launch),
+}];
+
+/// The case called `name`, or the error listing the cases.
+pub fn find(name: &str) -> Result<&'static CaseEntry, String> {
+    ALL.iter().find(|c| c.name == name).ok_or_else(|| {
+        let names: Vec<&str> = ALL.iter().map(|c| c.name).collect();
+        format!("unknown case `{name}`: the cases are {}", names.join(", "))
+    })
+}
+
+/// `sph cases`: one line per case.
+pub fn list() -> String {
+    let width = ALL.iter().map(|c| c.name.len()).max().unwrap_or(0);
+    ALL.iter().map(|c| format!("{:width$}  {}D  {}\n", c.name, c.dimension, c.about)).collect()
+}

@@ -10,8 +10,32 @@
 use std::f64::consts::PI;
 
 use rand::{RngExt, SeedableRng};
+use sph_runtime::dsl::System;
 use sph_runtime::nnps::Domain;
 use sph_runtime::{ParticleSet, Particles, Result, Vector};
+
+use crate::case::{Case, Finished, Fluid, History, Parameter, Rule, Value, Values};
+use crate::plot;
+
+/// The case's parameters on the command line.
+pub const PARAMETERS: [Parameter; 6] = [
+    Parameter::new(
+        "nx",
+        "Particles per side",
+        "50",
+        Rule::AtLeast { min: 2, what: "the resolution must be at least 2 particles per side" },
+    ),
+    Parameter::new("re", "Reynolds number U L / ν", "100", Rule::Positive),
+    Parameter::new("hdx", "h / Δx", "1", Rule::Positive),
+    Parameter::optional("c0", "Sound speed c0 (default 10 U)", Rule::Positive),
+    Parameter::new(
+        "perturb",
+        "Random initial displacement as a fraction of Δx",
+        "0",
+        Rule::Within { lo: 0.0, hi: 1.0, what: "the displacement is a fraction of Δx" },
+    ),
+    Parameter::new("seed", "Seed of the displacement", "1", Rule::Natural),
+];
 
 /// The case's parameters.
 #[derive(Debug, Clone, PartialEq)]
@@ -34,32 +58,20 @@ pub struct TaylorGreen2d {
     pub seed: u64,
 }
 
-/// The diagnostics of one moment of a run.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Diagnostics {
-    /// Time.
-    pub t: f64,
-    /// Kinetic energy Σ ½ m |v|².
-    pub kinetic_energy: f64,
-    /// max |v|.
-    pub max_velocity: f64,
-    /// The exact max |v|, U e^{bt}.
-    pub max_velocity_exact: f64,
-    /// L1 error of |v|: mean | |v| − |v_exact| | / mean |v_exact|.
-    pub l1_velocity: f64,
-    /// L1 error of the pressure after removing the means, over max |p_exact|.
-    pub l1_pressure: f64,
-    /// Mean eddy viscosity ν_t of the turbulence model, as of the last evaluation of the
-    /// rates (zero without a model, and before the first step).
-    pub mean_eddy_viscosity: f64,
-    /// Largest eddy viscosity ν_t.
-    pub max_eddy_viscosity: f64,
-}
-
 impl TaylorGreen2d {
     /// PySPH's defaults at resolution `nx` and Reynolds number `re`.
     pub fn new(nx: usize, re: f64) -> Self {
         TaylorGreen2d { nx, re, u: 1.0, rho0: 1.0, c0: 10.0, hdx: 1.0, perturb: 0.0, seed: 1 }
+    }
+
+    /// The case with the parameters of the command line.
+    pub fn from_values(values: &Values) -> std::result::Result<Self, String> {
+        let mut case = TaylorGreen2d::new(values.integer("nx") as usize, values.real("re"));
+        case.hdx = values.real("hdx");
+        case.c0 = values.optional_real("c0").unwrap_or(10.0 * case.u);
+        case.perturb = values.real("perturb");
+        case.seed = values.integer("seed") as u64;
+        Ok(case)
     }
 
     /// Particle spacing.
@@ -82,12 +94,6 @@ impl TaylorGreen2d {
         -8.0 * PI * PI * self.nu()
     }
 
-    /// PySPH's fixed step: min(0.25 h/(c0 + U), 0.125 h²/ν).
-    pub fn time_step(&self) -> f64 {
-        let h = self.h();
-        (0.25 * h / (self.c0 + self.u)).min(0.125 * h * h / self.nu())
-    }
-
     /// The exact velocity.
     pub fn velocity(&self, x: &Vector<2>, t: f64) -> Vector<2> {
         let a = self.u * (self.decay_rate() * t).exp();
@@ -99,11 +105,6 @@ impl TaylorGreen2d {
     pub fn pressure(&self, x: &Vector<2>, t: f64) -> f64 {
         let a = self.u * (self.decay_rate() * t).exp();
         -0.25 * self.rho0 * a * a * ((4.0 * PI * x.x).cos() + (4.0 * PI * x.y).cos())
-    }
-
-    /// The periodic unit square.
-    pub fn domain(&self) -> Result<Domain<2>> {
-        Domain::periodic(Vector::zeros(), Vector::repeat(1.0))
     }
 
     /// Where the lattice sits inside its cells, as a fraction of Δx: the cell centres (½, as
@@ -124,7 +125,7 @@ impl TaylorGreen2d {
     /// The fluid at t = 0: a lattice at [`lattice_offset`](Self::lattice_offset) in each
     /// cell, displaced by `perturb` if asked, with the exact velocity and pressure and ρ = ρ0 + p/c0² (the linearised equation of state),
     /// and `id`, each particle's index at t = 0.
-    pub fn fluid(&self) -> Result<ParticleSet<2>> {
+    pub fn fluid_set(&self) -> Result<ParticleSet<2>> {
         let dx = self.dx();
         let mut rng = rand_pcg::Pcg64::seed_from_u64(self.seed);
         let offset = self.lattice_offset();
@@ -156,47 +157,96 @@ impl TaylorGreen2d {
         Ok(fluid)
     }
 
-    /// The particles at t = 0.
-    pub fn particles(&self) -> Result<Particles<2>> {
-        let mut particles = Particles::new();
-        particles.add(self.fluid()?)?;
-        Ok(particles)
-    }
-
-    /// The diagnostics of the fluid at time t.
-    pub fn diagnostics(&self, fluid: &ParticleSet<2>, t: f64) -> Result<Diagnostics> {
-        let (x, v, m, p) = (fluid.vector("x")?, fluid.vector("v")?, fluid.scalar("m")?, fluid.scalar("p")?);
+    /// The case's diagnostics of the fluid at time t: the exact max |v|, the L1 error of
+    /// |v| (mean | |v| − |v_exact| | / mean |v_exact|) and the L1 error of the pressure after
+    /// removing the means, over max |p_exact|.
+    pub fn errors(&self, fluid: &ParticleSet<2>, t: f64) -> Result<[f64; 3]> {
+        let (x, v, p) = (fluid.vector("x")?, fluid.vector("v")?, fluid.scalar("p")?);
         let n = x.len() as f64;
-        let kinetic_energy = v.iter().zip(m).map(|(v, m)| 0.5 * m * v.norm_squared()).sum();
-        let max_velocity = v.iter().map(|v| v.norm()).fold(0.0, f64::max);
         let exact: Vec<f64> = x.iter().map(|x| self.velocity(x, t).norm()).collect();
         let l1 = v.iter().zip(&exact).map(|(v, e)| (v.norm() - e).abs()).sum::<f64>() / exact.iter().sum::<f64>();
         let p_exact: Vec<f64> = x.iter().map(|x| self.pressure(x, t)).collect();
         let (p_mean, e_mean) = (p.iter().sum::<f64>() / n, p_exact.iter().sum::<f64>() / n);
         let p_scale = p_exact.iter().map(|p| p.abs()).fold(0.0, f64::max);
         let l1_p = p.iter().zip(&p_exact).map(|(p, e)| ((p - p_mean) - (e - e_mean)).abs()).sum::<f64>() / n / p_scale;
-        let nut = if fluid.has("nut") { fluid.scalar("nut")? } else { &[] };
-        Ok(Diagnostics {
-            t,
-            mean_eddy_viscosity: if nut.is_empty() { 0.0 } else { nut.iter().sum::<f64>() / n },
-            max_eddy_viscosity: nut.iter().copied().fold(0.0, f64::max),
-            kinetic_energy,
-            max_velocity,
-            max_velocity_exact: self.u * (self.decay_rate() * t).exp(),
-            l1_velocity: l1,
-            l1_pressure: l1_p,
-        })
+        Ok([self.u * (self.decay_rate() * t).exp(), l1, l1_p])
+    }
+}
+
+impl Case<2> for TaylorGreen2d {
+    fn name(&self) -> &str {
+        "tgv2d"
+    }
+
+    fn parameters(&self) -> Values {
+        Values::of([
+            ("nx", Value::Integer(self.nx as i64)),
+            ("re", Value::Real(self.re)),
+            ("hdx", Value::Real(self.hdx)),
+            ("c0", Value::Real(self.c0)),
+            ("perturb", Value::Real(self.perturb)),
+            ("seed", Value::Natural(self.seed)),
+        ])
+    }
+
+    fn fluid(&self) -> Fluid {
+        Fluid::new(self.rho0, self.c0, self.nu(), self.u, self.dx(), self.h())
+    }
+
+    fn domain(&self) -> Result<Domain<2>> {
+        Domain::periodic(Vector::zeros(), Vector::repeat(1.0))
+    }
+
+    fn particles(&self) -> Result<Particles<2>> {
+        let mut particles = Particles::new();
+        particles.add(self.fluid_set()?)?;
+        Ok(particles)
+    }
+
+    fn time_step(&self) -> f64 {
+        let h = self.h();
+        (0.25 * h / (self.c0 + self.u)).min(0.125 * h * h / self.nu())
+    }
+
+    fn columns(&self) -> Vec<&'static str> {
+        vec!["max_velocity_exact", "l1_velocity", "l1_pressure"]
+    }
+
+    fn diagnostics(&self, system: &System<2>, t: f64) -> Result<Vec<f64>> {
+        Ok(self.errors(system.particles().get("fluid")?, t)?.to_vec())
+    }
+
+    fn report(&self, run: &Finished<2>) -> std::result::Result<Vec<(String, f64)>, String> {
+        let decay_rate = fitted_decay_rate(run.history);
+        let ratio = |(v, exact): (f64, f64)| (v / exact - 1.0).abs();
+        let max_velocity = run.history.column("max_velocity");
+        let exact = run.history.column("max_velocity_exact");
+        let linf = max_velocity.iter().copied().zip(exact.iter().copied()).map(ratio).fold(0.0, f64::max);
+        let last = |name: &str| run.history.last(name).unwrap_or(f64::NAN);
+        if let Some(dir) = run.dir {
+            plot::tgv2d(&dir.join("tgv2d.png"), run.history, self, run.scheme)?;
+        }
+        Ok(vec![
+            ("decay_rate".into(), decay_rate),
+            ("decay_rate_exact".into(), self.decay_rate()),
+            ("decay_rate_error".into(), (decay_rate / self.decay_rate() - 1.0).abs()),
+            ("l1_velocity_error".into(), last("l1_velocity")),
+            ("l1_pressure_error".into(), last("l1_pressure")),
+            ("linf_decay_error".into(), linf),
+        ])
     }
 }
 
 /// The least-squares slope of ln(max|v|) against t: the fitted decay rate.
-pub fn fitted_decay_rate(history: &[Diagnostics]) -> f64 {
-    let n = history.len() as f64;
-    let (st, sy) = history.iter().fold((0.0, 0.0), |(st, sy), d| (st + d.t, sy + d.max_velocity.ln()));
+pub fn fitted_decay_rate(history: &History) -> f64 {
+    let points: Vec<(f64, f64)> =
+        history.times().into_iter().zip(history.column("max_velocity")).map(|(t, v)| (t, v.ln())).collect();
+    let n = points.len() as f64;
+    let (st, sy) = points.iter().fold((0.0, 0.0), |(st, sy), (t, y)| (st + t, sy + y));
     let (mt, my) = (st / n, sy / n);
-    let (cov, var) = history.iter().fold((0.0, 0.0), |(c, v), d| {
-        let dt = d.t - mt;
-        (c + dt * (d.max_velocity.ln() - my), v + dt * dt)
+    let (cov, var) = points.iter().fold((0.0, 0.0), |(c, v), (t, y)| {
+        let dt = t - mt;
+        (c + dt * (y - my), v + dt * dt)
     });
     cov / var
 }
@@ -231,11 +281,13 @@ mod tests {
     #[test]
     fn diagnostics_of_the_exact_field_have_no_error() {
         let case = TaylorGreen2d::new(20, 100.0);
-        let fluid = case.fluid().unwrap();
-        let d = case.diagnostics(&fluid, 0.0).unwrap();
-        assert!(d.l1_velocity < 1e-15 && d.l1_pressure < 1e-15);
+        let fluid = case.fluid_set().unwrap();
+        let [_, l1_velocity, l1_pressure] = case.errors(&fluid, 0.0).unwrap();
+        assert!(l1_velocity < 1e-15 && l1_pressure < 1e-15);
         // ½ ⟨|u|²⟩ = U²/4 over the unit square, sampled exactly by the midpoint lattice.
-        assert!((d.kinetic_energy - 0.25).abs() < 1e-12, "{}", d.kinetic_energy);
+        let (v, m) = (fluid.vector("v").unwrap(), fluid.scalar("m").unwrap());
+        let kinetic_energy: f64 = v.iter().zip(m).map(|(v, m)| 0.5 * m * v.norm_squared()).sum();
+        assert!((kinetic_energy - 0.25).abs() < 1e-12, "{kinetic_energy}");
     }
 
     #[test]
@@ -246,7 +298,7 @@ mod tests {
             let case = TaylorGreen2d::new(nx, 100.0);
             let dx = case.dx();
             let nearest = case
-                .fluid()
+                .fluid_set()
                 .unwrap()
                 .vector("x")
                 .unwrap()
@@ -261,12 +313,19 @@ mod tests {
 
     #[test]
     fn the_decay_rate_fit_recovers_an_exponential() {
-        let history: Vec<Diagnostics> = (0..10)
-            .map(|k| {
-                let t = 0.1 * k as f64;
-                Diagnostics { t, max_velocity: 2.0 * (-0.79 * t).exp(), ..Diagnostics::default() }
-            })
-            .collect();
+        let mut history = History::new(["max_velocity"]);
+        for k in 0..10 {
+            let t = 0.1 * k as f64;
+            history.push(t, &[2.0 * (-0.79 * t).exp()]);
+        }
         assert!((fitted_decay_rate(&history) + 0.79).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_parameters_round_trip() {
+        let values = Values::parse(&PARAMETERS, [("nx", "24"), ("c0", "20"), ("perturb", "0.1")]).unwrap();
+        let case = TaylorGreen2d::from_values(&values).unwrap();
+        assert_eq!((case.nx, case.c0, case.perturb), (24, 20.0, 0.1));
+        assert_eq!(TaylorGreen2d::from_values(&case.parameters()).unwrap(), case);
     }
 }

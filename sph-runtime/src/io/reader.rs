@@ -97,7 +97,11 @@ impl<'a> Reader<'a> {
             Ok(false) => return Err(cx.err("it is not an HDF5 file (no HDF5 signature)")),
             Err(e) => return Err(cx.err(format!("cannot read it: {e}"))),
         }
-        let file = cx.h5(|| "opening it with HDF5".into(), File::open(path))?;
+        // Without HDF5's advisory lock: a snapshot is complete once it has its name (it is
+        // written under another and renamed), and the shared lock a reader takes was seen to
+        // fail now and then (EAGAIN) while other threads of the process wrote other files.
+        let unlocked = File::with_options().with_fapl(|fapl| fapl.file_locking(false)).open(path);
+        let file = cx.h5(|| "opening it with HDF5".into(), unlocked)?;
         let mut r = Reader { cx, file, dimension: 0 };
         let root: &Location = &r.file;
         if !r.has_attr(root, layout::ATTR_FORMAT)? {

@@ -4,7 +4,7 @@
 use crate::dsl::{Side, Stage, System};
 use crate::error::{Result, SphError};
 use crate::integrator::Integrator;
-use crate::particles::names;
+use crate::particles::{Particles, PropertyKind, names};
 
 use super::time_step::TimeStep;
 
@@ -26,6 +26,28 @@ impl<const D: usize> Scheme<D> {
     /// A scheme.
     pub fn new(name: &str, stages: Vec<Box<dyn Stage<D>>>, integrator: Integrator, time_step: TimeStep) -> Self {
         Scheme { name: name.into(), stages, integrator, time_step, post_step: Vec::new() }
+    }
+
+    /// Adds to the sets, as zeros, every property the scheme writes there and they lack:
+    /// what an equation writes at the destinations of its stage, and the transport
+    /// velocities the integrator builds. A case then sets only the physical properties
+    /// (x, v, m, h, rho, p, ...), and a model's own properties come with its equations.
+    /// What is only read must be there already: [`Scheme::check`] names what is missing.
+    pub fn add_properties(&self, particles: &mut Particles<D>) -> Result<()> {
+        for stage in self.stages.iter().chain(&self.post_step) {
+            let set = particles.get_mut(stage.destination())?;
+            for equation in stage.describe() {
+                for access in equation.access.iter().filter(|a| a.write && a.side == Side::Dst) {
+                    set.add_property(access.property, access.kind)?;
+                }
+            }
+        }
+        for variable in self.integrator.variables().iter().filter(|v| v.base.is_some()) {
+            let set = particles.get_mut(&variable.set)?;
+            let kind = set.kind_of(&variable.rate).unwrap_or(PropertyKind::Vector);
+            set.add_property(&variable.state, kind)?;
+        }
+        Ok(())
     }
 
     /// Checks every stage against the particle sets, and, when the system keeps neighbour

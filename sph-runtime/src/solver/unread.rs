@@ -174,10 +174,15 @@ impl Uses {
 
 /// How far apart two names are when one may be a misspelling of the other: 0 when they differ
 /// by underscores only, else their edit distance if at most 2 and at most half the shorter
-/// name (`p` and `m` are one edit apart, and unrelated).
+/// name (`p` and `m` are one edit apart, and unrelated), unless one is the other with letters
+/// added before or after: a derived name (the rate `arho` of `rho`, the average `pavg` of `p`).
 fn name_distance(a: &str, b: &str) -> Option<usize> {
     if a.replace('_', "") == b.replace('_', "") {
         return Some(0);
+    }
+    let (short, long) = if a.len() <= b.len() { (a, b) } else { (b, a) };
+    if long.starts_with(short) || long.ends_with(short) {
+        return None;
     }
     let d = edit_distance(a, b);
     let shorter = a.chars().count().min(b.chars().count());
@@ -431,6 +436,9 @@ mod tests {
         assert_eq!(name_distance("p", "m"), None);
         assert_eq!(name_distance("cs", "au"), None);
         assert_eq!(name_distance("tau", "acc"), None);
+        // A rate or an average of a property is its own name.
+        assert_eq!(name_distance("arho", "rho"), None);
+        assert_eq!(name_distance("pavg", "p"), None);
         assert_eq!(edit_distance("kitten", "sitting"), 3);
     }
 }

@@ -1,0 +1,356 @@
+//! The run driver: any [case](crate::case::Case) with any scheme, in 2D or 3D. It builds
+//! the particles (or reads them from a snapshot to restart), lets the scheme add its
+//! properties, steps to the final time with snapshots, XDMF files and diagnostics at
+//! regular times, shows progress, stops cleanly on Ctrl-C or a blow-up with the last good
+//! snapshot on disk, and writes the summary and the case's comparison.
+//!
+//! A user's crate runs a case with its own scheme or model through [`run`]:
+//!
+//! ```no_run
+//! use sph::cases::tgv2d::TaylorGreen2d;
+//! use sph::driver::{Settings, run};
+//! use sph_runtime::kernel::QuinticSpline;
+//!
+//! let case = TaylorGreen2d::new(32, 100.0);
+//! let mut settings = Settings::new(0.5);
+//! settings.out = Some("out/mine".into());
+//! let outcome = run(&case, &settings, |p| schemes::edac::scheme(p, QuinticSpline, &schemes::Laminar))?;
+//! println!("{}", outcome.summary.to_json());
+//! # Ok::<(), String>(())
+//! ```
+
+mod output;
+mod progress;
+mod summary;
+
+pub use summary::{PartTime, Summary};
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use schemes::{FluidParameters, WallCondition};
+use sph_runtime::dsl::System;
+use sph_runtime::integrator::IntegratorKind;
+use sph_runtime::io::{SolverInfo, read_snapshot};
+use sph_runtime::solver::{Scheme, Solver, TimeStep};
+use sph_runtime::{KernelKind, ParticleSet};
+
+use crate::case::{Case, Finished, Fluid, History};
+use output::Output;
+use progress::Progress;
+
+/// How to run a case: everything but the case and the scheme.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    /// The kernel the scheme uses: the neighbour search covers its support.
+    pub kernel: KernelKind,
+    /// The integrator.
+    pub integrator: IntegratorKind,
+    /// The final time.
+    pub tf: f64,
+    /// Snapshots and diagnostics rows over the run (besides the one at t = 0).
+    pub outputs: u64,
+    /// Where the files go; `None` writes nothing (the summary and history are returned).
+    pub out: Option<PathBuf>,
+    /// A snapshot of an earlier run to continue from.
+    pub restart: Option<PathBuf>,
+    /// Stop after this many steps.
+    pub max_steps: Option<u64>,
+    /// A fixed time step instead of the case's.
+    pub dt: Option<f64>,
+    /// No progress bar or lines.
+    pub quiet: bool,
+    /// The neighbour skin, as a fraction of h.
+    pub skin: f64,
+    /// The condition at the case's walls.
+    pub wall: WallCondition,
+    /// Settings to name in the summary (the turbulence model, say).
+    pub labels: Vec<(String, String)>,
+}
+
+impl Settings {
+    /// The defaults to time `tf`: quintic spline, PEC, 20 outputs, a skin of 0.2 h, no files.
+    pub fn new(tf: f64) -> Self {
+        Settings {
+            kernel: KernelKind::QuinticSpline,
+            integrator: IntegratorKind::Pec,
+            tf,
+            outputs: 20,
+            out: None,
+            restart: None,
+            max_steps: None,
+            dt: None,
+            quiet: true,
+            skin: 0.2,
+            wall: WallCondition::default(),
+            labels: Vec::new(),
+        }
+    }
+
+    /// Checks the settings; the error is one line naming the option.
+    pub fn check(&self) -> Result<(), String> {
+        if !(self.tf.is_finite() && self.tf > 0.0) {
+            return Err(format!("--tf {}: must be a positive number", self.tf));
+        }
+        if self.outputs == 0 {
+            return Err("--outputs 0: at least one output is needed".into());
+        }
+        if !(self.skin >= 0.0 && self.skin <= 1.0) {
+            return Err(format!("--skin {}: the neighbour skin is a fraction of h in [0, 1]", self.skin));
+        }
+        if let Some(dt) = self.dt
+            && !(dt.is_finite() && dt > 0.0)
+        {
+            return Err(format!("--dt {dt}: must be a positive number"));
+        }
+        if let Some(file) = &self.restart
+            && !file.is_file()
+        {
+            return Err(format!("--restart {}: no such snapshot file", file.display()));
+        }
+        if let Some(dir) = &self.out {
+            ensure_writable(dir)?;
+        }
+        Ok(())
+    }
+}
+
+/// A finished run: its summary and its diagnostics at every output.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    /// What `summary.json` holds.
+    pub summary: Summary,
+    /// What `diagnostics.csv` holds.
+    pub history: History,
+}
+
+/// The columns every run writes besides the case's: before them, the kinetic energy and
+/// max |v| of the fluid; after them, the mean and largest eddy viscosity ν_t (zero without
+/// a model, and before the first step).
+const LEADING: [&str; 2] = ["kinetic_energy", "max_velocity"];
+const TRAILING: [&str; 2] = ["mean_eddy_viscosity", "max_eddy_viscosity"];
+
+/// What the driver's own diagnostics read besides the equations.
+const READ_BY_THE_DRIVER: &[&str] = &["nut"];
+
+/// The scheme's parameters for the case's fluid and the settings.
+pub fn fluid_parameters(fluid: &Fluid, time_step: f64, settings: &Settings) -> FluidParameters {
+    FluidParameters {
+        fluid: fluid.set.clone(),
+        rho0: fluid.rho0,
+        c0: fluid.c0,
+        nu: fluid.nu,
+        background_pressure: fluid.background_pressure,
+        artificial_viscosity: fluid.artificial_viscosity,
+        velocity_scale: fluid.velocity_scale,
+        dx: fluid.dx,
+        h: fluid.h,
+        body_force: fluid.body_force.clone(),
+        solids: fluid.solids.clone(),
+        wall: settings.wall,
+        free_surface: fluid.free_surface,
+        integrator: settings.integrator,
+        time_step: TimeStep::Fixed(settings.dt.unwrap_or(time_step)),
+    }
+}
+
+/// Runs `case` with the scheme `build` makes from the case's parameters, and writes every
+/// output the command line writes when `settings.out` is set.
+pub fn run<const D: usize, C: Case<D> + ?Sized>(
+    case: &C,
+    settings: &Settings,
+    build: impl FnOnce(&FluidParameters) -> Scheme<D>,
+) -> Result<Outcome, String> {
+    settings.check()?;
+    let err = |e: sph_runtime::SphError| e.to_string();
+    let fluid = case.fluid();
+    let parameters = fluid_parameters(&fluid, case.time_step(), settings);
+    let scheme = build(&parameters);
+    // A property an equation writes and nothing reads is most often a misspelt name: the
+    // model ran and did nothing. Said on every run, and kept in the summary.
+    let warnings: Vec<String> = scheme.unread_properties(READ_BY_THE_DRIVER).iter().map(ToString::to_string).collect();
+    for warning in &warnings {
+        eprintln!("warning: {warning}");
+    }
+    let domain = case.domain().map_err(err)?;
+    let empty = History::new(LEADING.iter().chain(&case.columns()).chain(&TRAILING).copied());
+    let (mut particles, start, mut history) = match &settings.restart {
+        Some(file) => {
+            let (particles, info) = read_snapshot::<D>(file).map_err(err)?;
+            let csv = file.parent().map(|d| d.join("diagnostics.csv")).unwrap_or_default();
+            let history = empty.read_until(&csv, info.t).unwrap_or_else(|| empty.clone());
+            (particles, info, history)
+        }
+        None => {
+            let mut particles = case.particles().map_err(err)?;
+            // The domain travels with the snapshots, for the analysis commands.
+            for set in particles.sets_mut() {
+                set.set_constant("domain_lo", domain.lo().as_slice().to_vec());
+                set.set_constant("domain_hi", domain.hi().as_slice().to_vec());
+                set.set_constant("domain_periodic", domain.periodic_axes().map(|p| f64::from(u8::from(p))).to_vec());
+            }
+            (particles, SolverInfo { t: 0.0, dt: 0.0, count: 0 }, empty)
+        }
+    };
+    scheme.add_properties(&mut particles).map_err(err)?;
+    let mut system = System::new(particles, domain, settings.kernel.radius_scale()).map_err(err)?;
+    system.set_neighbour_skin(settings.skin * fluid.h).map_err(err)?;
+    let scheme_name = scheme.name.clone();
+    let mut solver = if settings.restart.is_some() {
+        Solver::resume(system, scheme, start.t, start.count)
+    } else {
+        Solver::new(system, scheme)
+    }
+    .map_err(err)?;
+
+    let stop = Arc::new(AtomicBool::new(false));
+    {
+        let stop = stop.clone();
+        // A second handler cannot be installed (tests run several runs in one process): then
+        // Ctrl-C simply ends the process as usual.
+        let _ = ctrlc::set_handler(move || stop.store(true, Ordering::SeqCst));
+    }
+    let tf = settings.tf;
+    if settings.restart.is_some() && solver.time() >= tf * (1.0 - 1e-9) {
+        return Err(format!(
+            "--restart: the snapshot is at t = {}, at or past --tf {tf}: nothing to run",
+            solver.time()
+        ));
+    }
+    let mut output = Output::new(settings.out.clone(), case.name());
+    let output_times: Vec<f64> = (0..=settings.outputs).map(|k| tf * k as f64 / settings.outputs as f64).collect();
+    let eps = 1e-9 * tf;
+    let measure = |solver: &Solver<D>, history: &mut History| -> Result<(), String> {
+        let row = diagnostics(case, &solver.system, &fluid.set, solver.time()).map_err(err)?;
+        history.push(solver.time(), &row);
+        Ok(())
+    };
+    if settings.restart.is_none() {
+        measure(&solver, &mut history)?;
+        output.write(&solver, &history)?;
+    }
+    let progress = Progress::new(tf, solver.time(), settings.quiet);
+    let started = Instant::now();
+    let first_step = solver.count();
+    let mut stopped_early = false;
+    let mut output_time = Duration::ZERO;
+    while solver.time() < tf - eps {
+        let next = output_times.iter().copied().find(|&t| t > solver.time() + eps).unwrap_or(tf);
+        if let Err(e) = solver.step(next - solver.time()) {
+            let last = output.last_snapshot().map(|f| format!("; the last good snapshot is {f}")).unwrap_or_default();
+            return Err(format!("{e}{last}"));
+        }
+        progress.update(solver.time(), solver.count());
+        let at_output = (solver.time() - next).abs() <= eps;
+        let interrupted =
+            stop.load(Ordering::SeqCst) || settings.max_steps.is_some_and(|m| solver.count() - first_step >= m);
+        if at_output || interrupted {
+            let writing = Instant::now();
+            measure(&solver, &mut history)?;
+            output.write(&solver, &history)?;
+            output_time += writing.elapsed();
+            progress.line(&history, solver.count());
+        }
+        if interrupted {
+            stopped_early = true;
+            break;
+        }
+    }
+    progress.finish();
+    let wall_seconds = started.elapsed().as_secs_f64();
+    let steps = solver.count() - first_step;
+    if history.is_empty() {
+        return Err("no output was written".into());
+    }
+    let finished = Finished {
+        system: &solver.system,
+        history: &history,
+        t: solver.time(),
+        scheme: &scheme_name,
+        dir: output.dir(),
+    };
+    let compared = case.report(&finished)?;
+    let last = history.rows().last().expect("not empty");
+    let results =
+        history.columns().iter().zip(last).skip(1).filter(|(name, _)| !case.columns().contains(&name.as_str()));
+    let mut results: Vec<(String, f64)> = results.map(|(name, value)| (name.clone(), *value)).collect();
+    results.extend(compared);
+    let summary = Summary {
+        case: case.name().into(),
+        dimension: D,
+        scheme: scheme_name,
+        labels: settings.labels.clone(),
+        kernel: settings.kernel.to_string(),
+        integrator: settings.integrator.to_string(),
+        parameters: case.parameters().iter().map(|(name, value)| (name.to_string(), value.clone())).collect(),
+        particles: solver.system.particles().sets().iter().map(ParticleSet::len).sum(),
+        steps: solver.count(),
+        t_final: solver.time(),
+        dt: solver.dt(),
+        threads: rayon::current_num_threads(),
+        wall_seconds,
+        ms_per_step: 1e3 * wall_seconds / steps.max(1) as f64,
+        skin: settings.skin,
+        rebuilds: solver.system.rebuilds(),
+        results,
+        warnings,
+        stopped_early,
+        seconds_by_part: solver
+            .timings()
+            .parts()
+            .iter()
+            .map(|(part, time)| (part.as_str(), *time))
+            .chain([("output", output_time)])
+            .map(|(part, time)| PartTime {
+                part: part.into(),
+                seconds: time.as_secs_f64(),
+                share: time.as_secs_f64() / wall_seconds,
+            })
+            .collect(),
+    };
+    if let Some(dir) = output.dir() {
+        fs::write(dir.join("summary.json"), summary.to_json() + "\n")
+            .map_err(|e| format!("cannot write summary.json: {e}"))?;
+    }
+    if stopped_early && stop.load(Ordering::SeqCst) {
+        let last = output.last_snapshot().unwrap_or_default();
+        return Err(format!(
+            "stopped at t = {} after {} steps; the last snapshot is {last}",
+            solver.time(),
+            solver.count()
+        ));
+    }
+    Ok(Outcome { summary, history })
+}
+
+/// One row of diagnostics after `t`: the kinetic energy and max |v| of the fluid, the
+/// case's own, and the fluid's eddy viscosity.
+fn diagnostics<const D: usize, C: Case<D> + ?Sized>(
+    case: &C,
+    system: &System<D>,
+    fluid: &str,
+    t: f64,
+) -> sph_runtime::Result<Vec<f64>> {
+    let set = system.particles().get(fluid)?;
+    let (v, m) = (set.vector("v")?, set.scalar("m")?);
+    let kinetic_energy = v.iter().zip(m).map(|(v, m)| 0.5 * m * v.norm_squared()).sum();
+    let max_velocity = v.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    let nut = if set.has("nut") { set.scalar("nut")? } else { &[] };
+    let mean_nut = if nut.is_empty() { 0.0 } else { nut.iter().sum::<f64>() / nut.len() as f64 };
+    let max_nut = nut.iter().copied().fold(0.0, f64::max);
+    let mut row = vec![kinetic_energy, max_velocity];
+    row.extend(case.diagnostics(system, t)?);
+    row.extend([mean_nut, max_nut]);
+    Ok(row)
+}
+
+fn ensure_writable(dir: &Path) -> Result<(), String> {
+    let fail = |e: std::io::Error| format!("--out {}: cannot write there: {e}", dir.display());
+    fs::create_dir_all(dir).map_err(fail)?;
+    let probe = dir.join(".sph-write-test");
+    fs::write(&probe, b"").map_err(fail)?;
+    fs::remove_file(&probe).map_err(fail)
+}

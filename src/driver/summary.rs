@@ -1,0 +1,139 @@
+//! `summary.json`: the run's settings, what it cost, and its results, in one flat object.
+
+use serde::ser::SerializeMap;
+
+use crate::case::Value;
+
+/// What a run came to: its settings, its cost and its results (the last diagnostics and
+/// the case's comparison with exact or reference data).
+#[derive(Debug, Clone)]
+pub struct Summary {
+    /// The case.
+    pub case: String,
+    /// Its dimension.
+    pub dimension: usize,
+    /// The scheme.
+    pub scheme: String,
+    /// Further settings by name (the turbulence model, its filter width, the wall condition).
+    pub labels: Vec<(String, String)>,
+    /// The kernel.
+    pub kernel: String,
+    /// The integrator.
+    pub integrator: String,
+    /// The case's parameters.
+    pub parameters: Vec<(String, Value)>,
+    /// Particles of every set.
+    pub particles: usize,
+    /// Steps since t = 0 (a restart counts those before it).
+    pub steps: u64,
+    /// The time reached.
+    pub t_final: f64,
+    /// The last time step.
+    pub dt: f64,
+    /// Worker threads.
+    pub threads: usize,
+    /// Wall time of the steps and outputs of this run.
+    pub wall_seconds: f64,
+    /// Wall time per step of this run, in milliseconds.
+    pub ms_per_step: f64,
+    /// The neighbour skin, as a fraction of h.
+    pub skin: f64,
+    /// Rebuilds of the neighbour search (binning and reordering) in this run.
+    pub rebuilds: u64,
+    /// The results by name: the last diagnostics, then the case's comparison.
+    pub results: Vec<(String, f64)>,
+    /// What the scheme's check found suspicious (a property written and read by nothing).
+    pub warnings: Vec<String>,
+    /// True when the run stopped before the final time (`--max-steps`, Ctrl-C).
+    pub stopped_early: bool,
+    /// Where the wall time went: each stage, the neighbour search, the integrator, the
+    /// checks and the output, in seconds and as a share of `wall_seconds`.
+    pub seconds_by_part: Vec<PartTime>,
+}
+
+/// The wall time of one part of a run.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct PartTime {
+    /// The part: a stage's name, `neighbour search`, `integrator`, `checks` or `output`.
+    pub part: String,
+    /// Seconds.
+    pub seconds: f64,
+    /// Share of the run's wall time.
+    pub share: f64,
+}
+
+impl Summary {
+    /// A result or a numeric parameter by name.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        self.results
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| *v)
+            .or_else(|| self.parameters.iter().find(|(n, _)| n == name).and_then(|(_, v)| v.as_f64()))
+    }
+
+    /// A label by name (`turbulence`, `filter_width`, `wall`).
+    pub fn label(&self, name: &str) -> Option<&str> {
+        self.labels.iter().find(|(n, _)| n == name).map(|(_, v)| v.as_str())
+    }
+
+    /// The summary as pretty-printed JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a summary serialises")
+    }
+}
+
+impl std::ops::Index<&str> for Summary {
+    type Output = f64;
+
+    /// A result or numeric parameter; panics with the names there are when there is none.
+    fn index(&self, name: &str) -> &f64 {
+        self.results
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| v)
+            .or_else(|| {
+                self.parameters.iter().find(|(n, _)| n == name).and_then(|(_, v)| match v {
+                    Value::Real(x) => Some(x),
+                    _ => None,
+                })
+            })
+            .unwrap_or_else(|| {
+                let names: Vec<&str> = self.results.iter().map(|(n, _)| n.as_str()).collect();
+                panic!("the summary has no result `{name}`: it has {}", names.join(", "))
+            })
+    }
+}
+
+impl serde::Serialize for Summary {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut map = s.serialize_map(None)?;
+        map.serialize_entry("case", &self.case)?;
+        map.serialize_entry("dimension", &self.dimension)?;
+        map.serialize_entry("scheme", &self.scheme)?;
+        for (name, value) in &self.labels {
+            map.serialize_entry(name, value)?;
+        }
+        map.serialize_entry("kernel", &self.kernel)?;
+        map.serialize_entry("integrator", &self.integrator)?;
+        for (name, value) in &self.parameters {
+            map.serialize_entry(name, value)?;
+        }
+        map.serialize_entry("particles", &self.particles)?;
+        map.serialize_entry("steps", &self.steps)?;
+        map.serialize_entry("t_final", &self.t_final)?;
+        map.serialize_entry("dt", &self.dt)?;
+        map.serialize_entry("threads", &self.threads)?;
+        map.serialize_entry("wall_seconds", &self.wall_seconds)?;
+        map.serialize_entry("ms_per_step", &self.ms_per_step)?;
+        map.serialize_entry("skin", &self.skin)?;
+        map.serialize_entry("rebuilds", &self.rebuilds)?;
+        for (name, value) in &self.results {
+            map.serialize_entry(name, value)?;
+        }
+        map.serialize_entry("warnings", &self.warnings)?;
+        map.serialize_entry("stopped_early", &self.stopped_early)?;
+        map.serialize_entry("seconds_by_part", &self.seconds_by_part)?;
+        map.end()
+    }
+}

@@ -1,0 +1,113 @@
+//! What a user's crate does: an equation and a model of its own, in the library's schemes, on
+//! the library's cases, with every output and a restart, through `sph::driver::run`.
+
+use schemes::{FluidParameters, Model, SchemeName};
+use sph::cases::tgv2d::TaylorGreen2d;
+use sph::driver::{Outcome, Settings, run};
+use sph_runtime::io::read_snapshot;
+use sph_runtime::kernel::QuinticSpline;
+use sph_runtime::prelude::*;
+
+/// Molteni & Colagrossi's density diffusion (2009, doi:10.1016/j.cpc.2008.12.004):
+/// dρ_i/dt += δ h c0 Σ_j 2 (ρ_i − ρ_j) (x_ij · ∇_i W_ij)/(r_ij² + 0.01 h²) m_j/ρ_j.
+struct MolteniColagrossi {
+    /// δ h c0.
+    coefficient: f64,
+    /// 0.01 h².
+    eta2: f64,
+}
+
+#[equation]
+impl MolteniColagrossi {
+    fn interact(&self, d_arho: &mut f64, d_rho: f64, s_rho: f64, s_m: f64, xij: Vector<D>, r2ij: f64, dwij: Vector<D>) {
+        *d_arho += self.coefficient * 2.0 * (d_rho - s_rho) * xij.dot(&dwij) / (r2ij + self.eta2) * s_m / s_rho;
+    }
+}
+
+/// The term as a model: no stages, one term in the rates group.
+struct DensityDiffusion {
+    delta: f64,
+}
+
+impl<const D: usize> Model<D> for DensityDiffusion {
+    type Rates = MolteniColagrossi;
+    fn name(&self) -> String {
+        "molteni-colagrossi".into()
+    }
+    fn stages<K: Kernel<D>>(&self, _: &FluidParameters, _: K) -> Vec<Box<dyn Stage<D>>> {
+        Vec::new()
+    }
+    fn rates(&self, p: &FluidParameters) -> MolteniColagrossi {
+        MolteniColagrossi { coefficient: self.delta * p.h * p.c0, eta2: 0.01 * p.h * p.h }
+    }
+}
+
+fn wcsph_with(delta: f64, settings: &Settings) -> Outcome {
+    let case = TaylorGreen2d::new(16, 100.0);
+    run(&case, settings, |p| schemes::build_with(SchemeName::Wcsph, p, QuinticSpline, &DensityDiffusion { delta }))
+        .unwrap()
+}
+
+fn last_snapshot(dir: &std::path::Path) -> std::path::PathBuf {
+    let mut files: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "hdf5"))
+        .collect();
+    files.sort_by_key(|p| p.file_stem().unwrap().to_str().unwrap().rsplit('_').next().unwrap().parse::<u64>().unwrap());
+    files.pop().unwrap()
+}
+
+#[test]
+fn an_outside_term_in_a_built_in_scheme_runs_and_restarts_bit_identical() {
+    let whole = tempfile::tempdir().unwrap();
+    let mut settings = Settings::new(0.02);
+    settings.outputs = 2;
+    settings.out = Some(whole.path().into());
+    let with = wcsph_with(0.1, &settings);
+    for file in ["summary.json", "diagnostics.csv", "tgv2d.png", "tgv2d.xdmf", "tgv2d_0.hdf5"] {
+        assert!(whole.path().join(file).is_file(), "{file}");
+    }
+    // The term acts: the density field differs from the scheme's without it.
+    let mut plain_settings = settings.clone();
+    plain_settings.out = None;
+    let without = wcsph_with(0.0, &plain_settings);
+    assert_ne!(with.summary["l1_pressure_error"], without.summary["l1_pressure_error"]);
+
+    let middle = std::fs::read_dir(whole.path())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| {
+            p.extension().is_some_and(|e| e == "hdf5") && (read_snapshot::<2>(p).unwrap().1.t - 0.01).abs() < 1e-9
+        })
+        .unwrap();
+    let resumed = tempfile::tempdir().unwrap();
+    settings.out = Some(resumed.path().into());
+    settings.restart = Some(middle);
+    wcsph_with(0.1, &settings);
+    let (a, _) = read_snapshot::<2>(last_snapshot(whole.path())).unwrap();
+    let (b, _) = read_snapshot::<2>(last_snapshot(resumed.path())).unwrap();
+    assert!(a == b, "the restart with the outside term differs from the uninterrupted run");
+}
+
+#[test]
+fn an_outside_term_where_nothing_reads_it_is_a_warning() {
+    // A continuity term has a rate to go to in the continuity schemes only; in the others
+    // `arho` is not integrated, and the run says so rather than running it for nothing.
+    for (scheme, integrated) in
+        [(SchemeName::Wcsph, true), (SchemeName::DeltaPlus, true), (SchemeName::Edac, false), (SchemeName::Tvf, false)]
+    {
+        let case = TaylorGreen2d::new(8, 100.0);
+        let mut settings = Settings::new(0.01);
+        settings.max_steps = Some(2);
+        let outcome =
+            run(&case, &settings, |p| schemes::build_with(scheme, p, QuinticSpline, &DensityDiffusion { delta: 0.1 }))
+                .unwrap();
+        let expected: &[&str] = if integrated {
+            &[]
+        } else {
+            &["`arho` of set `fluid` is written by `MolteniColagrossi` (group `rates`) and read by nothing"]
+        };
+        assert_eq!(outcome.summary.warnings, expected, "{scheme}");
+    }
+}

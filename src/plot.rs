@@ -259,3 +259,141 @@ pub fn curves(path: &Path, panels: &[Panel], y_desc: &str) -> Result<(), String>
     }
     root.present().map_err(|e| fail(&e))
 }
+
+/// How a [`Series`] is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mark {
+    /// A line through the points.
+    Line,
+    /// A dot at each point.
+    Dots,
+    /// An open circle at each point (reference data).
+    Circles,
+}
+
+/// A labelled set of points in a [`Chart`].
+pub struct Series {
+    /// The legend's label.
+    pub label: String,
+    /// The points.
+    pub points: Vec<(f64, f64)>,
+    /// How it is drawn.
+    pub mark: Mark,
+}
+
+impl Series {
+    /// A series drawn as `mark`.
+    pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>, mark: Mark) -> Self {
+        Series { label: label.into(), points, mark }
+    }
+}
+
+/// One panel of [`charts`]: a title, its axes and its series.
+pub struct Chart {
+    /// The caption.
+    pub title: String,
+    /// The x axis.
+    pub x_label: String,
+    /// The y axis.
+    pub y_label: String,
+    /// The series, in distinct colours (the first black when it is a reference: label
+    /// starting with `exact` or drawn as circles).
+    pub series: Vec<Series>,
+}
+
+/// Panels side by side, each fitted to its points, with a legend: the figures of the cases.
+pub fn charts(path: &Path, charts: &[Chart]) -> Result<(), String> {
+    register_font();
+    let fail = |e: &dyn std::fmt::Display| format!("cannot draw {}: {e}", path.display());
+    let width = 640 * charts.len().max(1) as u32;
+    let root = BitMapBackend::new(path, (width, 540)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| fail(&e))?;
+    for (area, chart) in root.split_evenly((1, charts.len().max(1))).iter().zip(charts) {
+        let points =
+            || chart.series.iter().flat_map(|s| s.points.iter()).filter(|p| p.0.is_finite() && p.1.is_finite());
+        let (x_lo, x_hi, y_lo, y_hi) = points()
+            .fold((f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY), |(a, b, c, d), p| {
+                (a.min(p.0), b.max(p.0), c.min(p.1), d.max(p.1))
+            });
+        if !x_lo.is_finite() {
+            return Err(format!("cannot draw {}: panel `{}` has no points", path.display(), chart.title));
+        }
+        let pad = |lo: f64, hi: f64| {
+            let span = (hi - lo).max(1e-12 * hi.abs().max(1.0));
+            (lo - 0.05 * span, hi + 0.05 * span)
+        };
+        let ((x0, x1), (y0, y1)) = (pad(x_lo, x_hi), pad(y_lo, y_hi));
+        let mut plot = ChartBuilder::on(area)
+            .caption(&chart.title, ("sans-serif", 18))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(70)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(|e| fail(&e))?;
+        // A tick a rounding away from zero is zero; small ticks of a small range in e-notation.
+        let tiny = 1e-9 * (y1 - y0);
+        let y_label = |y: &f64| match y.abs() {
+            a if a < tiny => "0".to_string(),
+            a if a < 1e-2 => format!("{y:.2e}"),
+            _ => format!("{y:.3}"),
+        };
+        plot.configure_mesh()
+            .x_desc(chart.x_label.as_str())
+            .y_desc(chart.y_label.as_str())
+            .y_label_formatter(&y_label)
+            .label_style(("sans-serif", 14))
+            .draw()
+            .map_err(|e| fail(&e))?;
+        let mut colours = 0;
+        for series in &chart.series {
+            let reference = series.label.starts_with("exact") || series.mark == Mark::Circles;
+            let colour = if reference {
+                BLACK.to_rgba()
+            } else {
+                colours += 1;
+                Palette99::pick(colours).to_rgba()
+            };
+            let points = series.points.iter().copied();
+            let drawn = match series.mark {
+                Mark::Line => plot.draw_series(LineSeries::new(points, colour.stroke_width(2))),
+                Mark::Dots => plot.draw_series(points.map(|p| Circle::new(p, 2, colour.filled()))),
+                Mark::Circles => plot.draw_series(points.map(|p| Circle::new(p, 4, colour.stroke_width(1)))),
+            };
+            let mark = series.mark;
+            drawn.map_err(|e| fail(&e))?.label(series.label.as_str()).legend(move |(x, y)| match mark {
+                Mark::Line => PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)).into_dyn(),
+                _ => Circle::new((x + 10, y), 4, colour.filled()).into_dyn(),
+            });
+        }
+        plot.configure_series_labels()
+            .position(emptiest_corner(chart, (x0, x1), (y0, y1)))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 14))
+            .draw()
+            .map_err(|e| fail(&e))?;
+    }
+    root.present().map_err(|e| fail(&e))
+}
+
+/// The corner of a chart's frame with the fewest points near it, for its legend.
+fn emptiest_corner(chart: &Chart, (x0, x1): (f64, f64), (y0, y1): (f64, f64)) -> SeriesLabelPosition {
+    let corners = [
+        (SeriesLabelPosition::UpperRight, 1.0, 1.0),
+        (SeriesLabelPosition::UpperLeft, 0.0, 1.0),
+        (SeriesLabelPosition::LowerRight, 1.0, 0.0),
+        (SeriesLabelPosition::LowerLeft, 0.0, 0.0),
+    ];
+    let near = |cx: f64, cy: f64| {
+        chart
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .filter(|p| {
+                let (u, v) = ((p.0 - x0) / (x1 - x0), (p.1 - y0) / (y1 - y0));
+                (u - cx).abs() < 0.4 && (v - cy).abs() < 0.3
+            })
+            .count()
+    };
+    corners.into_iter().min_by_key(|&(_, cx, cy)| near(cx, cy)).map(|c| c.0).expect("four corners")
+}

@@ -122,7 +122,6 @@ fn launch_of(args: &RunArgs) -> Result<Launch, String> {
     let kernel = args.kernel.parse().map_err(|e: sph_runtime::SphError| e.to_string())?;
     let integrator = args.integrator.parse()?;
     let turbulence = turbulence(args)?;
-    schemes::check(scheme, turbulence.as_ref())?;
     let wall: WallCondition = args.wall.as_deref().map(str::parse).transpose()?.unwrap_or_default();
     let mut settings = Settings::new(args.tf);
     settings.kernel = kernel;
@@ -188,6 +187,8 @@ pub fn launch<const D: usize, C: Case<D>>(case: &C, launch: &Launch) -> Result<O
     if !fluid.solids.is_empty() {
         settings.labels.push(("wall".into(), settings.wall.to_string()));
     }
+    let parameters = driver::fluid_parameters(&fluid, case.time_step(), &settings);
+    schemes::check(launch.scheme, &parameters, launch.turbulence.as_ref())?;
     let (scheme, turbulence, kernel) = (launch.scheme, launch.turbulence.as_ref(), settings.kernel);
     driver::run(case, &settings, |p| with_kernel!(kernel, |k| schemes::build::<D, _>(scheme, p, k, turbulence)))
 }

@@ -71,7 +71,6 @@ fn a_restarted_run_without_a_skin_ends_bit_identical_too() {
 #[test]
 fn bad_arguments_are_one_line_errors() {
     let cases = [
-        ("sph run tgv3d", "unknown case `tgv3d`: the cases are tgv2d"),
         ("sph run tgv2d --scheme sph", "unknown scheme `sph`: the schemes are wcsph, edac, tvf, delta-plus"),
         ("sph run tgv2d --nx 1", "--nx 1: the resolution must be at least 2 particles per side"),
         ("sph run tgv2d --re -100", "--re -100: must be a positive number"),
@@ -86,6 +85,9 @@ fn bad_arguments_are_one_line_errors() {
             "unknown integrator `leapfrog`: the integrators are euler, pec, epec, rk2, rk4, verlet",
         ),
     ];
+    let names: Vec<&str> = sph::cases::ALL.iter().map(|c| c.name).collect();
+    let unknown = format!("unknown case `tgv3d`: the cases are {}", names.join(", "));
+    assert_eq!(simulate("sph run tgv3d").unwrap_err(), unknown);
     for (line, message) in cases {
         let err = simulate(line).unwrap_err();
         assert_eq!(err, message, "{line}");

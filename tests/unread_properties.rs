@@ -33,6 +33,7 @@ fn parameters() -> FluidParameters {
         dx,
         h: dx,
         body_force: Vec::new(),
+        body_force_ramp: 0.0,
         solids: Vec::new(),
         wall: WallCondition::NoSlip,
         free_surface: false,

@@ -5,12 +5,13 @@
 //!
 //! | family | equations |
 //! |---|---|
-//! | [`basic`] | continuity, summation and number density, Tait and linear state equations, symmetric pressure gradient, Morris viscosity, Monaghan's artificial viscosity, XSPH, Shepard filter |
+//! | [`basic`] | continuity, summation and number density, Tait and linear state equations, symmetric pressure gradient, Morris viscosity, Monaghan's artificial viscosity, a body force, XSPH, Shepard filter |
 //! | [`edac`] | EDAC pressure evolution, average pressure, EDAC/TVF pressure gradient |
 //! | [`tvf`] | transport-velocity pressure gradient, artificial stress, viscosity |
 //! | [`delta`] | δ-SPH density diffusion, δ⁺-SPH particle shifting |
 //! | [`gradient`] | Bonet–Lok correction matrix and corrected kernel gradient, velocity and density gradients |
 //! | [`pair_terms`] | the pair factors several of them share: the volume factor, the harmonic mean, Morris' factor |
+//! | [`walls`] | Adami's wall pressure, ghost velocity and kernel weight, the inverse state equations, the viscosities against a no-slip wall |
 //! | [`turbulence`] | eddy-viscosity models (mixing length, Smagorinsky, wall-damped Smagorinsky, WALE, σ), the SPS and Boussinesq stresses, the stress divergence and the Monaghan–Cleary–Gingold form |
 //!
 //! Property names: `x` position, `v` velocity, `acc` acceleration dv/dt, `m` mass, `h`
@@ -20,7 +21,9 @@
 //! transport velocity, `gradv` velocity gradient G_kl = ∂v_k/∂x_l, `gradrho` density
 //! gradient, `lmat` kernel-gradient correction matrix, `pavg` average neighbour pressure,
 //! `shift` shifting displacement, `nut` eddy viscosity ν_t, `tau` sub-particle stress,
-//! `wall_distance` distance to the nearest wall particle; scratch sums: `nnbr`, `rho_shepard`, `w_shepard`.
+//! `wall_distance` distance to the nearest wall particle; on wall particles `vg` the ghost
+//! velocity, `acc` the prescribed acceleration, `wsum` the fluid's kernel weight Σ_f W_wf;
+//! scratch sums: `nnbr`, `rho_shepard`, `w_shepard`.
 #![deny(missing_docs)]
 
 pub mod basic;
@@ -30,6 +33,7 @@ pub mod gradient;
 pub mod pair_terms;
 pub mod turbulence;
 pub mod tvf;
+pub mod walls;
 
 #[cfg(test)]
 mod testing;

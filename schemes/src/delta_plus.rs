@@ -7,44 +7,86 @@
 //! The shifting is computed with the rates (for PEC at the half step) and applied to the
 //! positions after the step; the paper's Taylor correction of the other fields for the
 //! displacement is left out (it is second order in the shift).
+//!
+//! Groups, in order:
+//! 1. `equation of state` (fluid): p from ρ (linear);
+//! 2. with walls, `<wall> from the fluid` (each solid set ← fluid): Adami's pressure, the
+//!    ghost velocity (no slip), ρ by the inverse linear law;
+//! 3. `correction matrix` and `density gradient` (fluid ← fluid);
+//! 4. with a free surface, `free surface` (fluid ← fluid and solids): λ, the least eigenvalue
+//!    of the kernel-support matrix, and the kernel-sum gradient, for the shifting;
+//! 5. the model's stages;
+//! 6. `rates` (fluid ← fluid): continuity, the density diffusion (fluid–fluid pairs only, as
+//!    TrixiParticles and PySPH do), pressure gradient, body force, Morris viscosity, the
+//!    shifting, the model's term; with the solids as sources, continuity, pressure gradient,
+//!    Morris' viscosity against the ghost velocity (no slip) and the shifting (the walls
+//!    complete the particle concentration, so particles are not shifted into them);
+//! 7. with a free surface, `free-surface shifting` (fluid): no shift on the surface, and
+//!    only along it near it (Sun et al. 2017, §2.3);
+//! 8. after the step, `shifting` (fluid): the positions move by the shift.
+//!
+//! Integrated: x with v, v with acc, ρ with arho.
 
-use equations::basic::{ContinuityEquation, LinearEquationOfState, MorrisViscosity, PressureGradient};
-use equations::delta::{ApplyShifting, DeltaPlusShifting, DeltaSphDensityDiffusion};
+use equations::basic::{BodyForce, ContinuityEquation, LinearEquationOfState, MorrisViscosity, PressureGradient};
+use equations::delta::{
+    ApplyShifting, DeltaPlusShifting, DeltaSphDensityDiffusion, FreeSurfaceIndicator, FreeSurfaceShifting,
+};
 use equations::gradient::{CorrectedKernelGradient, CorrectionMatrix, DensityGradient};
+use equations::walls::MorrisWallViscosity;
 use sph_runtime::Kernel;
 use sph_runtime::dsl::Group;
 use sph_runtime::solver::Scheme;
 
-use crate::{FluidParameters, Model};
+use crate::walls::{self, WallDensity};
+use crate::{FluidParameters, Model, WallCondition};
 
 /// The scheme; the Courant and Mach numbers of `p` scale the shifting (Sun et al. 2017,
 /// eq. 26).
 pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, kernel: K, model: &M) -> Scheme<D> {
     let (cfl, mach) = (p.courant_number(), p.mach_number());
     let fluid = p.fluid.as_str();
-    let mut stages = vec![
-        Group::new("equation of state", fluid, &[], kernel, (LinearEquationOfState::new(p.rho0, p.c0),)).boxed(),
-        Group::new("correction matrix", fluid, &[fluid], kernel, (CorrectionMatrix,)).boxed(),
-        Group::new("density gradient", fluid, &[fluid], kernel, (CorrectedKernelGradient, DensityGradient)).boxed(),
-    ];
-    stages.extend(model.stages(p, kernel));
+    let mut stages =
+        vec![Group::new("equation of state", fluid, &[], kernel, (LinearEquationOfState::new(p.rho0, p.c0),)).boxed()];
+    stages.extend(walls::stages(p, kernel, WallDensity::Linear));
+    stages.push(Group::new("correction matrix", fluid, &[fluid], kernel, (CorrectionMatrix,)).boxed());
     stages.push(
-        Group::new(
-            "rates",
-            fluid,
-            &[fluid],
-            kernel,
-            (
-                ContinuityEquation,
-                DeltaSphDensityDiffusion::new(p.c0),
-                PressureGradient,
-                MorrisViscosity { nu: p.nu },
-                DeltaPlusShifting::new(&kernel, p.dx, p.h, cfl, mach),
-                model.rates(p),
-            ),
-        )
-        .boxed(),
+        Group::new("density gradient", fluid, &[fluid], kernel, (CorrectedKernelGradient, DensityGradient)).boxed(),
     );
+    if p.free_surface {
+        let all = walls::with_solids(p, &[fluid]);
+        stages.push(Group::new("free surface", fluid, &all, kernel, (FreeSurfaceIndicator,)).boxed());
+    }
+    stages.extend(model.stages(p, kernel));
+    let shifting = DeltaPlusShifting::new(&kernel, p.dx, p.h, cfl, mach);
+    let rates = Group::new(
+        "rates",
+        fluid,
+        &[fluid],
+        kernel,
+        (
+            ContinuityEquation,
+            DeltaSphDensityDiffusion::new(p.c0),
+            PressureGradient,
+            BodyForce { g: p.body_force::<D>(), ramp: p.body_force_ramp },
+            MorrisViscosity { nu: p.nu },
+            shifting,
+            model.rates(p),
+        ),
+    );
+    let solids = walls::sources(p);
+    stages.push(match (solids.is_empty(), p.wall) {
+        (true, _) => rates.boxed(),
+        (false, WallCondition::NoSlip) => rates
+            .with_sources(&solids, (ContinuityEquation, PressureGradient, MorrisWallViscosity { nu: p.nu }, shifting))
+            .boxed(),
+        (false, WallCondition::FreeSlip) => {
+            rates.with_sources(&solids, (ContinuityEquation, PressureGradient, shifting)).boxed()
+        }
+    });
+    if p.free_surface {
+        let filter = FreeSurfaceShifting::default();
+        stages.push(Group::new("free-surface shifting", fluid, &[], kernel, (filter,)).boxed());
+    }
     let mut scheme = Scheme::new("delta-plus", stages, crate::wcsph::integrator(p), p.time_step.clone());
     scheme.post_step.push(Group::new("shifting", fluid, &[], kernel, (ApplyShifting,)).update_nnps(true).boxed());
     scheme

@@ -4,39 +4,73 @@
 //! Lastiwka (2009); then the pressure gradient with the average subtracted and the
 //! background-pressure term of the transport velocity, the transport-velocity viscosity and
 //! artificial stress (Adami, Hu & Adams 2013), and the EDAC pressure evolution (2.94).
-//! Integrated in v, the transport velocity v̂ = v + h dv̂/dt, x (with v̂) and p.
+//!
+//! Groups, in order:
+//! 1. `density` (fluid ← fluid and solids): summation density (and, without walls, the
+//!    average pressure in the same sweep);
+//! 2. with walls, `<wall> from the fluid` (each solid set ← fluid): Adami's pressure and the
+//!    ghost velocity (no slip), the wall's density staying ρ0; `<wall> volume` (← fluid and
+//!    solids): its number density; then `average pressure` (fluid ← fluid and solids), which
+//!    takes the walls' new pressure;
+//! 3. the model's stages;
+//! 4. `rates` (fluid ← fluid): pressure gradient, body force, viscosity, artificial stress,
+//!    the EDAC pressure evolution, the model's term; with the solids as sources, the pressure
+//!    gradient, the viscosity against the ghost velocity (no slip) and the pressure evolution
+//!    (with the walls' pressure and prescribed velocity, as TrixiParticles and PySPH do).
+//!
+//! Integrated: v with acc, v̂ = v + h dv̂/dt, x with v̂, p with ap. A free surface it cannot
+//! take in this form (the background pressure would pull the surface apart): [`crate::check`]
+//! refuses it.
 
-use equations::basic::SummationDensity;
+use equations::basic::{BodyForce, SummationDensity};
 use equations::edac::{AveragePressure, EdacPressureEvolution, EdacPressureGradient};
 use equations::tvf::{TvfArtificialStress, TvfViscosity};
+use equations::walls::TvfWallViscosity;
 use sph_runtime::Kernel;
 use sph_runtime::dsl::Group;
 use sph_runtime::integrator::{Integrated, Integrator};
 use sph_runtime::solver::Scheme;
 
-use crate::{FluidParameters, Model};
+use crate::walls::{self, WallDensity};
+use crate::{FluidParameters, Model, WallCondition};
 
 /// The scheme.
 pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, kernel: K, model: &M) -> Scheme<D> {
     let fluid = p.fluid.as_str();
-    let mut stages = vec![Group::new("density", fluid, &[fluid], kernel, (SummationDensity, AveragePressure)).boxed()];
+    let all = walls::with_solids(p, &[fluid]);
+    let mut stages = if p.solids.is_empty() {
+        vec![Group::new("density", fluid, &[fluid], kernel, (SummationDensity, AveragePressure)).boxed()]
+    } else {
+        let mut stages = vec![Group::new("density", fluid, &all, kernel, (SummationDensity,)).boxed()];
+        stages.extend(walls::stages(p, kernel, WallDensity::Constant));
+        stages.push(Group::new("average pressure", fluid, &all, kernel, (AveragePressure,)).boxed());
+        stages
+    };
     stages.extend(model.stages(p, kernel));
-    stages.push(
-        Group::new(
-            "rates",
-            fluid,
-            &[fluid],
-            kernel,
-            (
-                EdacPressureGradient { pb: p.background_pressure },
-                TvfViscosity { nu: p.nu },
-                TvfArtificialStress,
-                EdacPressureEvolution::new(p.c0, p.h),
-                model.rates(p),
-            ),
-        )
-        .boxed(),
+    let pressure = EdacPressureGradient { pb: p.background_pressure };
+    let evolution = EdacPressureEvolution::new(p.c0, p.h);
+    let rates = Group::new(
+        "rates",
+        fluid,
+        &[fluid],
+        kernel,
+        (
+            pressure,
+            BodyForce { g: p.body_force::<D>(), ramp: p.body_force_ramp },
+            TvfViscosity { nu: p.nu },
+            TvfArtificialStress,
+            evolution,
+            model.rates(p),
+        ),
     );
+    let solids = walls::sources(p);
+    stages.push(match (solids.is_empty(), p.wall) {
+        (true, _) => rates.boxed(),
+        (false, WallCondition::NoSlip) => {
+            rates.with_sources(&solids, (pressure, TvfWallViscosity { nu: p.nu }, evolution)).boxed()
+        }
+        (false, WallCondition::FreeSlip) => rates.with_sources(&solids, (pressure, evolution)).boxed(),
+    });
     Scheme::new("edac", stages, integrator(p, true), p.time_step.clone())
 }
 

@@ -11,6 +11,7 @@ mod name;
 mod parameters;
 mod turbulence;
 pub mod tvf;
+pub mod walls;
 pub mod wcsph;
 
 pub use model::{Laminar, Model};
@@ -60,9 +61,21 @@ pub fn build_with<const D: usize, K: Kernel<D>, M: Model<D>>(
     }
 }
 
-/// Whether scheme `name` can take the turbulence model: an error listing the models it
-/// takes when not.
-pub fn check(name: SchemeName, turbulence: Option<&Turbulence>) -> std::result::Result<(), String> {
+/// Whether scheme `name` can run the flow of `p` (the transport-velocity schemes take no
+/// free surface) with the turbulence model: an error saying why not, and what it takes.
+pub fn check(
+    name: SchemeName,
+    p: &FluidParameters,
+    turbulence: Option<&Turbulence>,
+) -> std::result::Result<(), String> {
+    if p.free_surface && !name.takes_free_surface() {
+        let takes: Vec<&str> = SchemeName::ALL.iter().filter(|s| s.takes_free_surface()).map(|s| s.name()).collect();
+        return Err(format!(
+            "the scheme `{name}` cannot run a free surface: its background pressure, which the transport \
+             velocity needs, would pull the surface apart; the schemes for free surfaces are {}",
+            takes.join(", ")
+        ));
+    }
     let Some(turbulence) = turbulence else {
         return Ok(());
     };

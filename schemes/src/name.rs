@@ -30,6 +30,13 @@ impl SchemeName {
         &TurbulenceModel::ALL
     }
 
+    /// True when the scheme runs flows with a free surface (its pressure may fall to zero at
+    /// the surface): the continuity schemes. EDAC here is its transport-velocity form for
+    /// internal flows, and TVF needs its background pressure.
+    pub fn takes_free_surface(self) -> bool {
+        matches!(self, SchemeName::Wcsph | SchemeName::DeltaPlus)
+    }
+
     /// The name on the command line.
     pub fn name(self) -> &'static str {
         match self {

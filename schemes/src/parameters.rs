@@ -35,6 +35,8 @@ pub struct FluidParameters {
     /// The body force per unit mass g (gravity, or the force that drives a channel), one
     /// component per axis; empty for none.
     pub body_force: Vec<f64>,
+    /// The time over which the body force is switched on, smoothly (0: from the start).
+    pub body_force_ramp: f64,
     /// The solid particle sets (fixed walls and moving bodies), on which the scheme imposes
     /// its wall condition; empty for a flow without walls.
     pub solids: Vec<String>,

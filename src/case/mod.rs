@@ -39,6 +39,8 @@ pub struct Fluid {
     pub h: f64,
     /// Body force per unit mass, one component per axis; empty for none.
     pub body_force: Vec<f64>,
+    /// The time over which the body force is switched on, smoothly (0: from the start).
+    pub body_force_ramp: f64,
     /// The solid sets (walls and bodies); empty for none.
     pub solids: Vec<String>,
     /// True when the fluid has a free surface.
@@ -60,6 +62,7 @@ impl Fluid {
             dx,
             h,
             body_force: Vec::new(),
+            body_force_ramp: 0.0,
             solids: Vec::new(),
             free_surface: false,
         }

@@ -2,6 +2,11 @@
 //! picks them from. Adding a case is a file here and a line in [`ALL`]; the run driver does
 //! not change.
 
+mod build;
+pub mod cavity;
+pub mod hydrostatic_tank;
+pub mod poiseuille;
+mod reference;
 pub mod tgv2d;
 
 use crate::case::{Parameter, Values};
@@ -28,15 +33,44 @@ pub struct CaseEntry {
 }
 
 /// Every case, in the order `sph cases` lists them.
-pub const ALL: &[CaseEntry] = &[CaseEntry {
-    name: "tgv2d",
-    about: "2D Taylor-Green vortex, periodic: decay of max|v| against the exact solution",
-    dimension: 2,
-    parameters: &tgv2d::PARAMETERS,
-    default_scheme: "edac",
-    default_tf: "2",
-    launch: |values, launch| crate::run::launch(&tgv2d::TaylorGreen2d::from_values(values)?, launch),
-}];
+pub const ALL: &[CaseEntry] = &[
+    CaseEntry {
+        name: "tgv2d",
+        about: "2D Taylor-Green vortex, periodic: decay of max|v| against the exact solution",
+        dimension: 2,
+        parameters: &tgv2d::PARAMETERS,
+        default_scheme: "edac",
+        default_tf: "2",
+        launch: |values, launch| crate::run::launch(&tgv2d::TaylorGreen2d::from_values(values)?, launch),
+    },
+    CaseEntry {
+        name: "poiseuille",
+        about: "plane channel flow from rest between no-slip walls, driven by a body force: against Morris et al.'s series",
+        dimension: 2,
+        parameters: &poiseuille::PARAMETERS,
+        default_scheme: "edac",
+        default_tf: "2",
+        launch: |values, launch| crate::run::launch(&poiseuille::Poiseuille::from_values(values)?, launch),
+    },
+    CaseEntry {
+        name: "hydrostatic-tank",
+        about: "water column at rest in an open tank under gravity: bottom pressure against ρ0 g H",
+        dimension: 2,
+        parameters: &hydrostatic_tank::PARAMETERS,
+        default_scheme: "wcsph",
+        default_tf: "5",
+        launch: |values, launch| crate::run::launch(&hydrostatic_tank::HydrostaticTank::from_values(values)?, launch),
+    },
+    CaseEntry {
+        name: "cavity",
+        about: "lid-driven square cavity: centre-line velocities against Ghia, Ghia & Shin (1982)",
+        dimension: 2,
+        parameters: &cavity::PARAMETERS,
+        default_scheme: "edac",
+        default_tf: "10",
+        launch: |values, launch| crate::run::launch(&cavity::Cavity::from_values(values)?, launch),
+    },
+];
 
 /// The case called `name`, or the error listing the cases.
 pub fn find(name: &str) -> Result<&'static CaseEntry, String> {

@@ -149,6 +149,7 @@ pub fn fluid_parameters(fluid: &Fluid, time_step: f64, settings: &Settings) -> F
         dx: fluid.dx,
         h: fluid.h,
         body_force: fluid.body_force.clone(),
+        body_force_ramp: fluid.body_force_ramp,
         solids: fluid.solids.clone(),
         wall: settings.wall,
         free_surface: fluid.free_surface,
@@ -229,6 +230,8 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
         Ok(())
     };
     if settings.restart.is_none() {
+        // The rates and the walls' state at t = 0, for the first output.
+        solver.prepare().map_err(err)?;
         measure(&solver, &mut history)?;
         output.write(&solver, &history)?;
     }

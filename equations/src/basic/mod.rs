@@ -1,6 +1,7 @@
 //! The basic weakly-compressible SPH equations.
 
 mod artificial_viscosity;
+mod body_force;
 mod continuity;
 mod equation_of_state;
 mod pressure_gradient;
@@ -10,6 +11,7 @@ mod viscosity;
 mod xsph;
 
 pub use artificial_viscosity::MonaghanArtificialViscosity;
+pub use body_force::{BodyForce, ramp_factor};
 pub use continuity::ContinuityEquation;
 pub use equation_of_state::{LinearEquationOfState, TaitEquationOfState};
 pub use pressure_gradient::PressureGradient;

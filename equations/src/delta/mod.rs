@@ -12,7 +12,9 @@
 //! [`ContinuityEquation`]: crate::basic::ContinuityEquation
 
 mod density_diffusion;
+mod free_surface;
 mod shifting;
 
 pub use density_diffusion::DeltaSphDensityDiffusion;
+pub use free_surface::{FreeSurfaceIndicator, FreeSurfaceShifting};
 pub use shifting::{ApplyShifting, DeltaPlusShifting};

@@ -1,5 +1,6 @@
 //! Turbulence analysis (survey §3.2): particle-to-grid interpolation, energy spectra and their
-//! slopes, finite-time Lyapunov exponents, and time series of flow diagnostics.
+//! slopes, finite-time Lyapunov exponents, time series of flow diagnostics, and values at
+//! chosen points ([`probe`]).
 //!
 //! Grids store vector fields one array per component, x fastest ([`grid`]).
 
@@ -14,6 +15,7 @@ pub mod fit;
 pub mod ftle;
 pub mod grid;
 pub mod interpolate;
+pub mod probe;
 pub mod spectrum;
 pub mod synthetic;
 

@@ -11,6 +11,7 @@ use super::column::{Col, bind};
 use super::conflicts;
 use super::equation::EquationList;
 use super::pair::Pair;
+use super::sources::{Block, SourceBlock};
 use super::stage::Stage;
 use super::system::System;
 use crate::error::{Result, SphError};
@@ -51,6 +52,10 @@ pub struct Group<const D: usize, K, E> {
     sources: Vec<String>,
     kernel: K,
     equations: E,
+    /// Equations that see only some sources, run after the group's own pairs.
+    blocks: Vec<Box<dyn SourceBlock<D>>>,
+    /// The group's sources and every block's, each once.
+    all_sources: Vec<String>,
     options: GroupOptions,
     checked: bool,
     /// `initialize` and `post_loop` run inside the pair sweep (see
@@ -67,10 +72,30 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> 
             sources: sources.iter().map(|s| s.to_string()).collect(),
             kernel,
             equations,
+            blocks: Vec::new(),
+            all_sources: sources.iter().map(|s| s.to_string()).collect(),
             options: GroupOptions::default(),
             checked: false,
             fused: false,
         }
+    }
+
+    /// Adds the pair phases of `equations` over `sources` (PySPH's per-equation sources), in
+    /// the same traversal: for each destination, after the pairs with the group's own sources
+    /// and before its `post_loop`. Only their pair phase runs: an equation with an
+    /// `initialize` or `post_loop` must be among the group's own equations too (the check
+    /// says so otherwise). The fluid's wall terms go here: the pressure gradient again with
+    /// the walls' pressure, the viscosity with their ghost velocity, while the fluid–fluid
+    /// terms stay the group's own.
+    pub fn with_sources<F: EquationList<D> + 'static>(mut self, sources: &[&str], equations: F) -> Self {
+        for s in sources {
+            if !self.all_sources.iter().any(|a| a == s) {
+                self.all_sources.push(s.to_string());
+            }
+        }
+        let sources = sources.iter().map(|s| s.to_string()).collect();
+        self.blocks.push(Box::new(Block { sources, kernel: self.kernel, equations }));
+        self
     }
 
     /// Destinations are real particles only (default true).
@@ -109,14 +134,27 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> 
 
     fn indices(&self, system: &System<D>) -> Result<(usize, Vec<usize>)> {
         let dst = system.set_index(&self.dst)?;
-        let sources = self.sources.iter().map(|s| system.set_index(s)).collect::<Result<Vec<_>>>()?;
-        Ok((dst, sources))
+        Ok((dst, set_indices(system, &self.sources)?))
+    }
+
+    /// Every equation: the group's own, then each block's.
+    fn describe_all(&self) -> Vec<EquationInfo> {
+        let mut all = E::describe();
+        for block in &self.blocks {
+            all.extend(block.describe());
+        }
+        all
+    }
+
+    /// True when some equation of the group sees the destination set as a source.
+    fn sees_itself(&self) -> bool {
+        self.all_sources.contains(&self.dst)
     }
 
     /// One pass of every phase.
     fn sweep(&mut self, system: &mut System<D>, dst: usize, sources: &[usize], t: f64, dt: f64) -> Result<()> {
         let real = self.options.real;
-        let pair_sweep = E::PHASES.contains(Phases::INTERACT) && !sources.is_empty();
+        let pair_sweep = (E::PHASES.contains(Phases::INTERACT) && !sources.is_empty()) || !self.blocks.is_empty();
         // Inside the pair sweep, when fused; otherwise each phase is a pass of its own.
         let fused = pair_sweep && self.fused;
         if E::PHASES.contains(Phases::INITIALIZE) && !fused {
@@ -146,7 +184,8 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> 
     /// The fused pair sweep: one parallel traversal of every destination's neighbours in all
     /// source sets.
     fn interact(&mut self, system: &mut System<D>, dst: usize, sources: &[usize], t: f64, dt: f64) -> Result<()> {
-        system.ensure_neighbours(dst, sources)?;
+        let block_sources = self.blocks.iter().map(|b| set_indices(system, b.sources())).collect::<Result<Vec<_>>>()?;
+        system.ensure_neighbours(dst, &set_indices(system, &self.all_sources)?)?;
         let (particles, lists, domain) = system.split();
         let sets = particles.sets_mut();
         let dst_cols = E::bind_pair_dst(&mut sets[dst])?;
@@ -162,6 +201,12 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> 
             let list = lists.get(dst, s).expect("neighbour lists were ensured");
             src.push((cols, geometry, list));
         }
+        let blocks = self
+            .blocks
+            .iter()
+            .zip(&block_sources)
+            .map(|(block, sources)| block.bind(sets, dst, sources, lists, domain))
+            .collect::<Result<Vec<_>>>()?;
         let equations = &self.equations;
         let kernel = self.kernel;
         for_each_destination(&sets[dst], self.options.real, |i| {
@@ -189,6 +234,9 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> 
                     }
                 }
                 E::store_accumulators(&dst_cols, i, &acc);
+                for block in &blocks {
+                    block.run(i, t, dt);
+                }
                 if let Some(cols) = &post_loop_cols {
                     equations.post_loop(cols, i, t, dt);
                 }
@@ -196,6 +244,11 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> 
         });
         Ok(())
     }
+}
+
+/// The indices of the sets called `names`.
+fn set_indices<const D: usize>(system: &System<D>, names: &[String]) -> Result<Vec<usize>> {
+    names.iter().map(|s| system.set_index(s)).collect()
 }
 
 /// Runs `f` for every destination (real ones only when `real`), in parallel.
@@ -209,7 +262,7 @@ fn for_each_destination<const D: usize>(set: &ParticleSet<D>, real: bool, f: imp
 }
 
 /// The columns the pair quantities are formed from, bound only when some equation needs them.
-struct Geometry<const D: usize> {
+pub(super) struct Geometry<const D: usize> {
     x: Option<Col<Vector<D>>>,
     h: Option<Col<f64>>,
     v: Option<Col<Vector<D>>>,
@@ -224,7 +277,7 @@ const DISTANCE_NEEDS: PairNeeds = PairNeeds::RIJ.with(PairNeeds::WIJ).with(PairN
 const KERNEL_NEEDS: PairNeeds = PairNeeds::WIJ.with(PairNeeds::DWIJ);
 
 /// The destination's geometry, loaded once per destination.
-struct Here<const D: usize> {
+pub(super) struct Here<const D: usize> {
     x: Vector<D>,
     h: f64,
     /// `1.0 / h`, for the kernel at every pair whose h_ij is the destination's h (all of
@@ -240,7 +293,7 @@ impl<const D: usize> Geometry<D> {
     /// # Safety
     /// `i` is in range of the set the geometry is bound on.
     #[inline(always)]
-    unsafe fn at<E: EquationList<D>>(&self, i: usize) -> Here<D> {
+    pub(super) unsafe fn at<E: EquationList<D>>(&self, i: usize) -> Here<D> {
         let needs = E::PAIR;
         unsafe {
             let h = if needs.intersects(SMOOTHING_NEEDS) { self.h.unwrap_unchecked().get(i) } else { 0.0 };
@@ -254,7 +307,7 @@ impl<const D: usize> Geometry<D> {
         }
     }
 
-    fn bind<E: EquationList<D>>(set: &mut ParticleSet<D>) -> Result<Self> {
+    pub(super) fn bind<E: EquationList<D>>(set: &mut ParticleSet<D>) -> Result<Self> {
         const RUNTIME: &str = "pair quantities";
         let needs = E::PAIR;
         Ok(Geometry {
@@ -284,7 +337,7 @@ impl<const D: usize> Geometry<D> {
 /// # Safety
 /// `j` is in range of the source set `src` is bound on.
 #[inline(always)]
-unsafe fn pair_quantities<const D: usize, K: Kernel<D>, E: EquationList<D>>(
+pub(super) unsafe fn pair_quantities<const D: usize, K: Kernel<D>, E: EquationList<D>>(
     kernel: &K,
     domain: &crate::nnps::Domain<D>,
     here: &Here<D>,
@@ -348,12 +401,14 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Stage<D> for Gr
         &self.dst
     }
 
+    /// Every set some equation sees as a source: the group's own and its blocks'.
+    #[allow(clippy::misnamed_getters)]
     fn sources(&self) -> &[String] {
-        &self.sources
+        &self.all_sources
     }
 
     fn describe(&self) -> Vec<EquationInfo> {
-        E::describe()
+        self.describe_all()
     }
 
     fn check(&self, system: &mut System<D>) -> Result<()> {
@@ -369,7 +424,8 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Stage<D> for Gr
                 ),
             });
         }
-        conflicts::check(&self.name, &self.dst, &E::describe(), sources.contains(&dst))?;
+        conflicts::check(&self.name, &self.dst, &self.describe_all(), self.sees_itself())?;
+        let block_sources = self.blocks.iter().map(|b| set_indices(system, b.sources())).collect::<Result<Vec<_>>>()?;
         let sets = system.particles_mut().sets_mut();
         E::bind_initialize(&mut sets[dst])?;
         E::bind_post_loop(&mut sets[dst])?;
@@ -380,6 +436,10 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Stage<D> for Gr
                 E::bind_pair_src(&mut sets[s])?;
                 Geometry::bind::<E>(&mut sets[s])?;
             }
+        }
+        let own = E::describe();
+        for (block, sources) in self.blocks.iter().zip(block_sources) {
+            block.check(&self.name, &own, sets, dst, &sources)?;
         }
         Ok(())
     }
@@ -393,7 +453,7 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Stage<D> for Gr
         if !self.checked {
             // The access rules make the unsafe sweeps sound: check them before the first run.
             self.check(system)?;
-            self.fused = conflicts::per_destination_phases_fuse(&E::describe(), self.sources.contains(&self.dst));
+            self.fused = conflicts::per_destination_phases_fuse(&self.describe_all(), self.sees_itself());
             self.checked = true;
         }
         let (dst, sources) = self.indices(system)?;

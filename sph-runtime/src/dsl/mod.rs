@@ -8,6 +8,8 @@
 //! with some source sets: one sweep of the `initialize` phases, one parallel traversal of each
 //! destination's neighbours running every pair body in order (pair quantities computed once,
 //! only those asked for), one sweep of the `post_loop` phases, then the `reduce` phases.
+//! Equations that see only some of the sources (a fluid's wall terms) are added to a group
+//! with [`Group::with_sources`] and run in the same traversal.
 
 mod access;
 mod accumulators;
@@ -16,6 +18,7 @@ mod conflicts;
 mod equation;
 mod group;
 mod pair;
+mod sources;
 mod stage;
 mod system;
 

@@ -560,3 +560,71 @@ fn a_scheme_that_changes_h_cannot_keep_neighbour_lists() {
     assert!(err.contains("`GrowH` of group `grow` changes the smoothing length `h`"), "{err}");
     assert!(Solver::new(system(8), scheme()).is_ok(), "without a skin h may change");
 }
+
+/// The pairs of [`Density`] without its `initialize`: for sources added to a group.
+struct DensityPairs;
+
+#[equation]
+impl DensityPairs {
+    fn interact(&self, d_rho: &mut f64, s_m: f64, wij: f64) {
+        *d_rho += s_m * wij;
+    }
+}
+
+/// The lattice of [`lattice`] cut in two sets: `fluid`, the first half of the particles, and
+/// `wall`, the second.
+fn two_sets(n: usize) -> System<2> {
+    let (particles, domain) = lattice(n);
+    let all = particles.get("fluid").unwrap();
+    let half = all.len() / 2;
+    let mut cut = Particles::new();
+    for (name, range) in [("fluid", 0..half), ("wall", half..all.len())] {
+        let mut set = ParticleSet::new(name, range.len());
+        set.set_vector("x", all.vector("x").unwrap()[range.clone()].to_vec()).unwrap();
+        set.set_vector("v", all.vector("v").unwrap()[range.clone()].to_vec()).unwrap();
+        set.set_scalar("h", all.scalar("h").unwrap()[range.clone()].to_vec()).unwrap();
+        set.set_scalar("m", all.scalar("m").unwrap()[range].to_vec()).unwrap();
+        set.add_property("rho", PropertyKind::Scalar).unwrap();
+        cut.add(set).unwrap();
+    }
+    System::new(cut, domain, 2.0).unwrap()
+}
+
+#[test]
+fn equations_added_for_some_sources_sum_as_one_list_of_all_pairs() {
+    let mut one = two_sets(12);
+    let mut blocks = two_sets(12);
+    Group::new("density", "fluid", &["fluid", "wall"], TestKernel, (Density,)).boxed().run(&mut one, 0.0, 0.0).unwrap();
+    let group =
+        Group::new("density", "fluid", &["fluid"], TestKernel, (Density,)).with_sources(&["wall"], (DensityPairs,));
+    let mut stage = group.boxed();
+    assert_eq!(stage.sources(), ["fluid", "wall"]);
+    assert_eq!(stage.describe().iter().map(|e| e.name).collect::<Vec<_>>(), ["Density", "DensityPairs"]);
+    stage.run(&mut blocks, 0.0, 0.0).unwrap();
+    assert_eq!(scalar(&one, "rho"), scalar(&blocks, "rho"), "the same sums in the same order");
+    // The wall's pairs are in it: without them the fluid's density is smaller near the cut.
+    let mut alone = two_sets(12);
+    Group::new("density", "fluid", &["fluid"], TestKernel, (Density,)).boxed().run(&mut alone, 0.0, 0.0).unwrap();
+    assert!(scalar(&alone, "rho").iter().zip(scalar(&one, "rho")).any(|(a, b)| a < &b));
+}
+
+#[test]
+fn equations_added_for_some_sources_run_their_pairs_only() {
+    // The same equation among the group's own and for the wall: its `initialize` runs once,
+    // its pairs over both, as one equation with both sources.
+    let mut one = two_sets(12);
+    let mut both = two_sets(12);
+    Group::new("density", "fluid", &["fluid", "wall"], TestKernel, (Density,)).boxed().run(&mut one, 0.0, 0.0).unwrap();
+    let group = Group::new("density", "fluid", &["fluid"], TestKernel, (Density,)).with_sources(&["wall"], (Density,));
+    group.boxed().run(&mut both, 0.0, 0.0).unwrap();
+    assert_eq!(scalar(&one, "rho"), scalar(&both, "rho"));
+    // Alone for the wall, its `initialize` would never run.
+    let group =
+        Group::new("density", "fluid", &["fluid"], TestKernel, (DensityPairs,)).with_sources(&["wall"], (Density,));
+    let e = group.boxed().run(&mut both, 0.0, 0.0).unwrap_err().to_string();
+    assert_eq!(
+        e,
+        "group `density`: `Density`, added for the sources wall, has phases besides its pair phase, and only its \
+         pairs run there: put it among the group's own equations too, where its other phases run once"
+    );
+}

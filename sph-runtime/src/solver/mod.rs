@@ -87,6 +87,21 @@ impl<const D: usize> Solver<D> {
         &self.timings
     }
 
+    /// Evaluates every stage at the current time, as the first step would: the rates, and
+    /// the state the stages give sets that are not integrated (the walls' extrapolated
+    /// pressure and ghost velocity), so that an output before the first step shows them. A
+    /// step that starts from the rates of the previous evaluation (PEC) then takes these
+    /// instead of evaluating again, so a run is the same with or without this call.
+    pub fn prepare(&mut self) -> Result<()> {
+        let Solver { system, scheme, t, timings, .. } = self;
+        for stage in &mut scheme.stages {
+            run_timed(stage.as_mut(), system, *t, 0.0, timings)?;
+        }
+        self.rates_ready = true;
+        self.last_total = self.timings.total();
+        Ok(())
+    }
+
     /// One step, of at most `max_dt`; returns the step taken.
     pub fn step(&mut self, max_dt: f64) -> Result<f64> {
         let started = Instant::now();

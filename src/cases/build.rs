@@ -1,0 +1,93 @@
+//! What the cases build their particle sets from: lattices, fluid sets with the physical
+//! properties a scheme starts from, and solid sets in layers that fill any kernel's support.
+
+use sph_runtime::{KernelKind, ParticleSet, Result, Vector};
+
+/// The points of a lattice of spacing `dx` with `counts` points along each axis, the first at
+/// `origin` + Δx/2 on every axis (cell centred), in x-fastest order.
+pub fn lattice<const D: usize>(origin: Vector<D>, counts: [usize; D], dx: f64) -> Vec<Vector<D>> {
+    let total: usize = counts.iter().product();
+    (0..total)
+        .map(|mut k| {
+            let mut x = origin;
+            for (axis, count) in counts.iter().enumerate() {
+                x[axis] += (k % count) as f64 * dx + 0.5 * dx;
+                k /= count;
+            }
+            x
+        })
+        .collect()
+}
+
+/// The layers of solid particles a wall needs so that every kernel of the library sees a full
+/// support through it at smoothing length `h` (3h for the quintic spline and the Gaussian).
+pub fn wall_layers(h: f64, dx: f64) -> usize {
+    let support = KernelKind::ALL.iter().map(|k| k.radius_scale()).fold(0.0, f64::max) * h;
+    (support / dx - 1e-9).ceil() as usize
+}
+
+/// A fluid set `fluid` at `x` with velocities `v`, pressures `p`, densities `rho`, each
+/// particle of mass `m` and smoothing length `h`, and `id`, its index at t = 0 (a lasting
+/// identity: the neighbour search reorders particles, and FTLE follows them).
+pub fn fluid_set<const D: usize>(
+    x: Vec<Vector<D>>,
+    v: Vec<Vector<D>>,
+    m: f64,
+    h: f64,
+    rho: Vec<f64>,
+    p: Vec<f64>,
+) -> Result<ParticleSet<D>> {
+    let n = x.len();
+    let mut fluid = ParticleSet::new("fluid", n);
+    fluid
+        .set_vector("x", x)?
+        .set_vector("v", v)?
+        .set_scalar("m", vec![m; n])?
+        .set_scalar("h", vec![h; n])?
+        .set_scalar("rho", rho)?
+        .set_scalar("p", p)?
+        .set_scalar("id", (0..n).map(|i| i as f64).collect())?;
+    Ok(fluid)
+}
+
+/// A solid set `name` at `x` moving with `v` (the wall's prescribed velocity; zero
+/// acceleration), each particle of the fluid's reference density `rho0`, mass ρ0 Δx^D
+/// (Adami et al.'s and TrixiParticles' choice) and smoothing length `h`, pressure 0 until the
+/// scheme extrapolates it, and an `id`.
+pub fn solid_set<const D: usize>(
+    name: &str,
+    x: Vec<Vector<D>>,
+    v: Vec<Vector<D>>,
+    rho0: f64,
+    dx: f64,
+    h: f64,
+) -> Result<ParticleSet<D>> {
+    let n = x.len();
+    let mut solid = ParticleSet::new(name, n);
+    solid
+        .set_vector("x", x)?
+        .set_vector("v", v)?
+        .set_vector("acc", vec![Vector::zeros(); n])?
+        .set_scalar("m", vec![rho0 * dx.powi(D as i32); n])?
+        .set_scalar("h", vec![h; n])?
+        .set_scalar("rho", vec![rho0; n])?
+        .set_scalar("p", vec![0.0; n])?
+        .set_scalar("id", (0..n).map(|i| i as f64).collect())?;
+    Ok(solid)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lattices_and_layers() {
+        let x = lattice(Vector::<2>::new(0.0, -1.0), [3, 2], 0.5);
+        assert_eq!(x.len(), 6);
+        assert_eq!((x[0].x, x[0].y), (0.25, -0.75));
+        assert_eq!((x[2].x, x[2].y), (1.25, -0.75));
+        assert_eq!((x[5].x, x[5].y), (1.25, -0.25));
+        assert_eq!(wall_layers(0.1, 0.1), 3);
+        assert_eq!(wall_layers(0.15, 0.1), 5);
+    }
+}

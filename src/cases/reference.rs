@@ -1,0 +1,56 @@
+//! The reference data the cases compare with, parsed from the copies in
+//! `assets/reference/` (see its README for sources and licences).
+
+/// Ghia, Ghia & Shin (1982)'s tables, as printed (`assets/reference/ghia_cavity.dat`).
+const GHIA: &str = include_str!("../../assets/reference/ghia_cavity.dat");
+
+/// The Reynolds numbers of Ghia's columns.
+pub const GHIA_REYNOLDS: [f64; 7] = [100.0, 400.0, 1000.0, 3200.0, 5000.0, 7500.0, 10000.0];
+
+/// Points (position, velocity) along a centre line.
+pub type Profile = Vec<(f64, f64)>;
+
+/// Ghia et al.'s centre-line velocities at Reynolds number `re` (one of [`GHIA_REYNOLDS`]):
+/// (y, u) on the vertical centre line (table I) and (x, v) on the horizontal one (table II).
+/// The misprint the file's header names (table I, y = 0.4531, Re = 3200: −0.86636 for
+/// −0.08636) is corrected.
+pub fn ghia(re: f64) -> Option<(Profile, Profile)> {
+    let column = GHIA_REYNOLDS.iter().position(|&r| r == re)? + 1;
+    let (mut tables, mut table) = (Vec::new(), None::<Vec<(f64, f64)>>);
+    for line in GHIA.lines().map(str::trim) {
+        if line.starts_with("# table") {
+            tables.extend(table.take());
+            table = Some(Vec::new());
+        } else if !line.starts_with('#')
+            && !line.is_empty()
+            && let Some(rows) = table.as_mut()
+        {
+            let cells: Vec<f64> = line.split_whitespace().filter_map(|c| c.parse().ok()).collect();
+            let mut value = cells[column];
+            if tables.is_empty() && cells[0] == 0.4531 && re == 3200.0 && value == -0.86636 {
+                value = -0.08636;
+            }
+            rows.push((cells[0], value));
+        }
+    }
+    tables.extend(table);
+    let mut tables = tables.into_iter();
+    Some((tables.next()?, tables.next()?))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ghia_tables_have_their_rows_and_the_misprint_is_corrected() {
+        let (u, v) = ghia(100.0).unwrap();
+        assert_eq!((u.len(), v.len()), (17, 17));
+        assert_eq!(u[0], (1.0, 1.0));
+        assert_eq!(u[8], (0.5, -0.20581));
+        assert_eq!(v[8], (0.5, 0.05454));
+        let (u, _) = ghia(3200.0).unwrap();
+        assert_eq!(u[9], (0.4531, -0.08636));
+        assert!(ghia(250.0).is_none());
+    }
+}

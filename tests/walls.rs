@@ -1,0 +1,86 @@
+//! Solid walls (Adami, Hu & Adams 2012) from the command line: the wall-bounded cases against
+//! their exact solutions, and the errors of a wall setting where it does not belong.
+
+use sph::driver::Summary;
+use sph::run::simulate_line;
+
+fn run(line: &str) -> Summary {
+    simulate_line(&format!("{line} --quiet")).unwrap_or_else(|e| panic!("{line}: {e}"))
+}
+
+#[test]
+fn poiseuille_flow_starts_up_as_the_series_says() {
+    // Morris et al.'s start-up flow at nx = 20, Re = 10, to t = 1 (half way to the steady
+    // parabola). Measured: L1 error of u 0.30 % of U for both at t = 1 (0.53 % and 0.55 % at
+    // t = 2), centre line 0.23 % fast; the issue's bound is 2 %.
+    for scheme in ["edac", "wcsph"] {
+        let s = run(&format!("sph run poiseuille --scheme {scheme} --nx 20 --tf 1"));
+        assert!(s["l1_velocity_error"] < 0.02, "{scheme}: L1 error {}", s["l1_velocity_error"]);
+        assert!(s["centreline_velocity_error"].abs() < 0.02, "{scheme}: {}", s["centreline_velocity_error"]);
+    }
+}
+
+#[test]
+fn the_hydrostatic_tank_holds_its_column() {
+    // After gravity is switched on over t = 1 and the column settles, with wcsph: the bottom
+    // pressure against ρ0 g H, the column at rest, no fluid particle in a wall (the clearance
+    // of the first row was Δx/2 = 0.025 at t = 0). Measured at t = 3, nx = 20: bottom pressure
+    // +0.78 % (it oscillates by ±0.5 % about +0.2 %), max |v| 1.3e-3 √(gH), clearance 0.024.
+    let s = run("sph run hydrostatic-tank --scheme wcsph --nx 20 --tf 3");
+    assert!(s["bottom_pressure_error"].abs() < 0.02, "{}", s["bottom_pressure_error"]);
+    assert!(s["min_clearance"] > 0.0, "a fluid particle is in a wall: {}", s["min_clearance"]);
+    assert!(s["max_fluid_velocity"] < 0.005, "the column creeps at {}", s["max_fluid_velocity"]);
+    // delta-plus holds the column out of the walls, but its shifting keeps it moving at
+    // 1-3 % of √(gH) and the bottom pressure 1-3 % high (measured +2.6 % at t = 3, max |v|
+    // 0.022, clearance 0.014; docs/validation.md): only the walls are checked here.
+    let s = run("sph run hydrostatic-tank --scheme delta-plus --nx 20 --tf 3");
+    assert!(s["min_clearance"] > 0.0, "delta-plus: a fluid particle is in a wall: {}", s["min_clearance"]);
+}
+
+#[test]
+fn wall_settings_where_they_do_not_belong_are_one_line_errors() {
+    for (line, expected) in [
+        ("sph run tgv2d --wall free-slip", "--wall: the case `tgv2d` has no walls"),
+        ("sph run poiseuille --wall sticky", "unknown wall condition `sticky`: the conditions are no-slip, free-slip"),
+        (
+            "sph run hydrostatic-tank --scheme edac",
+            "the scheme `edac` cannot run a free surface: its background pressure, which the transport velocity \
+             needs, would pull the surface apart; the schemes for free surfaces are wcsph, delta-plus",
+        ),
+        (
+            "sph run hydrostatic-tank --scheme tvf",
+            "the scheme `tvf` cannot run a free surface: its background pressure, which the transport velocity \
+             needs, would pull the surface apart; the schemes for free surfaces are wcsph, delta-plus",
+        ),
+    ] {
+        let e = simulate_line(&format!("{line} --max-steps 1 --quiet")).unwrap_err();
+        assert_eq!(e, expected, "{line}");
+    }
+}
+
+#[test]
+fn free_slip_lets_the_channel_flow_slip() {
+    // Without the wall's viscous drag the body force accelerates the whole channel alike:
+    // u = F t everywhere (F = 8/Re), so the velocity at the walls is that of the centre.
+    let line = "sph run poiseuille --nx 20 --tf 0.2 --outputs 1 --quiet";
+    let slip = sph::run::simulate_line_with_history(&format!("{line} --wall free-slip")).unwrap();
+    let no_slip = sph::run::simulate_line_with_history(line).unwrap();
+    assert_eq!(slip.summary.label("wall"), Some("free-slip"));
+    let centre = |o: &sph::driver::Outcome| o.history.last("centreline_velocity").unwrap();
+    let (plug, exact) = (centre(&slip), 0.8 * 0.2);
+    assert!((plug / exact - 1.0).abs() < 0.02, "free slip: {plug} against F t = {exact}");
+    assert!(centre(&no_slip) < plug, "the no-slip walls hold the flow back");
+    // The free-slip flow is uniform across: its max |v| is its centre's.
+    assert!((slip.summary["max_velocity"] / plug - 1.0).abs() < 0.02);
+}
+
+#[test]
+fn the_cavity_reaches_ghias_centre_lines() {
+    // Re = 100 at 50 × 50 with tvf (PySPH's cavity scheme): the rms difference from Ghia et
+    // al.'s points on both centre lines, in units of the lid speed. Measured at t = 6:
+    // 0.0127 (u) and 0.0110 (v), falling (0.0165, 0.0122 at t = 5); the issue's bound is
+    // 0.02 U. edac gets 0.012 and 0.008 at t = 6, noisier in time (docs/validation.md).
+    let s = run("sph run cavity --scheme tvf --nx 50 --re 100 --tf 6 --outputs 6");
+    assert!(s["ghia_rms_error_u"] < 0.02, "u: {}", s["ghia_rms_error_u"]);
+    assert!(s["ghia_rms_error_v"] < 0.02, "v: {}", s["ghia_rms_error_v"]);
+}

@@ -9,8 +9,8 @@ use std::path::{Path, PathBuf};
 
 use sph_runtime::analysis::ftle::{deformation_gradient, ftle_field};
 use sph_runtime::io::{SolverInfo, read_layout, read_snapshot, write_snapshot};
-use sph_runtime::nnps::{Domain, NeighbourSearch};
-use sph_runtime::{Kernel, KernelKind, ParticleSet, Particles, Vector, with_kernel};
+use sph_runtime::nnps::NeighbourSearch;
+use sph_runtime::{Kernel, KernelKind, ParticleSet, Particles, with_kernel};
 
 use crate::cli::FtleArgs;
 use crate::plot;
@@ -83,15 +83,15 @@ fn ftle_of<const D: usize, K: Kernel<D>>(
         ));
     }
     let err = |e: sph_runtime::SphError| e.to_string();
-    let lo = reference.constant("domain_lo").map(Vector::<D>::from_column_slice);
-    let hi = reference.constant("domain_hi").map(Vector::<D>::from_column_slice);
-    let (Some(lo), Some(hi)) = (lo, hi) else {
+    let Some(domain) = crate::driver::domain::stored(&reference) else {
         return Err(format!(
             "{}: the snapshot does not say its domain (constants domain_lo, domain_hi)",
             from.0.display()
         ));
     };
-    let domain = Domain::periodic(lo, hi).map_err(err)?;
+    // Bounded axes are not wrapped: a particle near one wall is no neighbour of one near the
+    // opposite wall.
+    let (lo, hi) = (*domain.lo(), *domain.hi());
     let h = reference.scalar("h").map_err(err)?.iter().copied().fold(0.0, f64::max);
     let volume: Vec<f64> = reference
         .scalar("m")

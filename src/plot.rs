@@ -167,7 +167,8 @@ pub fn spectrum(
     root.present().map_err(|e| fail(&e))
 }
 
-/// A scalar carried by particles, as coloured dots at (x, y) (blue low, red high).
+/// A scalar carried by particles, as coloured dots at (x, y) (blue low, red high; the
+/// colours span the 1st to 99th percentile).
 pub fn scalar_field(
     path: &Path,
     points: &[(f64, f64, f64)],
@@ -177,13 +178,18 @@ pub fn scalar_field(
 ) -> Result<(), String> {
     register_font();
     let fail = |e: &dyn std::fmt::Display| format!("cannot draw {}: {e}", path.display());
-    let finite = points.iter().map(|p| p.2).filter(|v| v.is_finite());
-    let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    // The colours span the 1st to 99th percentile, so that a few extreme particles (at a
+    // body's surface, say) do not wash out the rest; those beyond take the end colours.
+    let mut sorted: Vec<f64> = points.iter().map(|p| p.2).filter(|v| v.is_finite()).collect();
+    sorted.sort_by(f64::total_cmp);
+    let percentile = |q: f64| sorted.get(((sorted.len().max(1) - 1) as f64 * q).round() as usize).copied();
+    let (lo, hi) = (percentile(0.01).unwrap_or(0.0), percentile(0.99).unwrap_or(1.0));
+    let (min, max) = (sorted.first().copied().unwrap_or(0.0), sorted.last().copied().unwrap_or(1.0));
     let span = if hi > lo { hi - lo } else { 1.0 };
     let root = BitMapBackend::new(path, (760, 700)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| fail(&e))?;
     let mut chart = ChartBuilder::on(&root)
-        .caption(format!("{title}: {lo:.3} (blue) to {hi:.3} (red)"), ("sans-serif", 18))
+        .caption(format!("{title}: {lo:.3} (blue) to {hi:.3} (red), of {min:.3} to {max:.3}"), ("sans-serif", 18))
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(50)
@@ -193,7 +199,7 @@ pub fn scalar_field(
     let size = (600.0 / (points.len() as f64).sqrt()).clamp(1.0, 6.0) as i32;
     chart
         .draw_series(points.iter().filter(|p| p.2.is_finite()).map(|&(x, y, v)| {
-            let s = (v - lo) / span;
+            let s = ((v - lo) / span).clamp(0.0, 1.0);
             Circle::new((x, y), size, HSLColor(0.66 * (1.0 - s), 0.9, 0.5).filled())
         }))
         .map_err(|e| fail(&e))?;

@@ -78,11 +78,23 @@ fn spectrum_of<const D: usize, K: Kernel<D>>(
     let (particles, info) = read_snapshot::<D>(file).map_err(|e| e.to_string())?;
     let set = particles.get(&args.set).map_err(|e| e.to_string())?;
     let (lo, hi) = box_of(set, args)?;
+    let bounded = crate::driver::domain::stored(set).is_some_and(|d| d.periodic_axes().contains(&false));
     let field = ParticleField::from_set(set, &args.property).map_err(|e| e.to_string())?;
-    let grid = Grid::new([args.grid; D], lo, hi, true).map_err(|e| e.to_string())?;
     eprintln!("interpolating {} particles onto {}^{D} nodes ({}) ...", field.len(), args.grid, method.name());
     let started = Instant::now();
-    let gridded = interpolate(&field, &grid, method, &kernel).map_err(|e| e.to_string())?;
+    let gridded = if bounded {
+        if matches!(method, Method::Mls | Method::M4) {
+            eprintln!(
+                "note: the box has walls; {} overshoots where the particles lie on one side only (at walls and \
+                 bodies), which raises E(k): --method sph or shepard keep the energy (docs/validation.md)",
+                method.name()
+            );
+        }
+        one_period(&field, args.grid, lo, hi, method, &kernel)?
+    } else {
+        let grid = Grid::new([args.grid; D], lo, hi, true).map_err(|e| e.to_string())?;
+        interpolate(&field, &grid, method, &kernel).map_err(|e| e.to_string())?
+    };
     let interpolation_seconds = started.elapsed().as_secs_f64();
     let started = Instant::now();
     let spectrum = energy_spectrum(&gridded.field).map_err(|e| e.to_string())?;
@@ -127,6 +139,32 @@ fn spectrum_of<const D: usize, K: Kernel<D>>(
         csv: csv.display().to_string(),
         png: png.display().to_string(),
     })
+}
+
+/// On a box with bounded axes (walls): the field on `n` nodes per axis over [lo, hi), the
+/// interpolation not wrapping across the box, taken as one period of its continuation. It is
+/// interpolated on the bounded grid of n + 1 nodes, both ends included, and the last node of
+/// each axis is dropped: the periodic layout the FFT expects. The continuation is continuous
+/// when the field vanishes at the ends (no-slip walls, or the walls' region left empty: the
+/// fluid set alone is interpolated, so nodes inside the walls are zero), and the spectrum then
+/// has no leakage from a jump, only from the kinks at the walls.
+fn one_period<const D: usize, K: Kernel<D>>(
+    field: &ParticleField<D>,
+    n: usize,
+    lo: Vector<D>,
+    hi: Vector<D>,
+    method: Method,
+    kernel: &K,
+) -> Result<sph_runtime::analysis::interpolate::Interpolated<D>, String> {
+    let bounded = Grid::new([n + 1; D], lo, hi, false).map_err(|e| e.to_string())?;
+    let mut gridded = interpolate(field, &bounded, method, kernel).map_err(|e| e.to_string())?;
+    let periodic = Grid::new([n; D], lo, hi, true).map_err(|e| e.to_string())?;
+    let components = std::array::from_fn(|c| {
+        (0..periodic.len()).map(|lin| gridded.field.components[c][bounded.linear(periodic.multi(lin))]).collect()
+    });
+    gridded.field =
+        sph_runtime::analysis::VectorField::from_components(periodic, components).map_err(|e| e.to_string())?;
+    Ok(gridded)
 }
 
 fn parse_method(name: &str) -> Result<Method, String> {

@@ -9,8 +9,13 @@ use sph_runtime::Particles;
 use sph_runtime::io::read_snapshot;
 
 /// For every case, the options of a run of well under a second: small, few steps.
-const QUICK: &[(&str, &str)] =
-    &[("tgv2d", "--nx 16"), ("poiseuille", "--nx 10"), ("hydrostatic-tank", "--nx 8"), ("cavity", "--nx 10")];
+const QUICK: &[(&str, &str)] = &[
+    ("tgv2d", "--nx 16"),
+    ("poiseuille", "--nx 10"),
+    ("hydrostatic-tank", "--nx 8"),
+    ("cavity", "--nx 10"),
+    ("driven-box", "--nx 20"),
+];
 
 fn quick(case: &str) -> &'static str {
     QUICK

@@ -14,6 +14,7 @@ use std::path::Path;
 
 use sph_runtime::dsl::System;
 use sph_runtime::nnps::Domain;
+use sph_runtime::solver::Motion;
 use sph_runtime::{Particles, Result};
 
 /// The fluid of a case and its discretisation: what a scheme needs to know of the case.
@@ -87,7 +88,7 @@ pub struct Finished<'a, const D: usize> {
 /// A benchmark case with its parameters set. Only [`name`](Case::name),
 /// [`parameters`](Case::parameters), [`fluid`](Case::fluid), [`domain`](Case::domain),
 /// [`particles`](Case::particles) and [`time_step`](Case::time_step) must be written; a
-/// case without reference data keeps the defaults of the others.
+/// case without reference data or moving bodies keeps the defaults of the others.
 pub trait Case<const D: usize> {
     /// The case's name: the prefix of its snapshot files and the summary's `case`.
     fn name(&self) -> &str;
@@ -107,6 +108,13 @@ pub trait Case<const D: usize> {
 
     /// The fixed time step the case runs with unless told otherwise.
     fn time_step(&self) -> f64;
+
+    /// The prescribed motions of its bodies: for each moving solid set, its motion
+    /// (x, v and acc of every particle as functions of time). The driver moves them before
+    /// every evaluation of the rates and after every step; it asks twice, once for each.
+    fn motions(&self) -> Vec<(String, Box<dyn Motion<D>>)> {
+        Vec::new()
+    }
 
     /// The names of the case's own diagnostics columns, written at every output beside the
     /// time, the kinetic energy, max |v| and the eddy viscosity that every run writes.

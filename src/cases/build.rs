@@ -76,6 +76,27 @@ pub fn solid_set<const D: usize>(
     Ok(solid)
 }
 
+/// A solid disc (a cylinder in 2D) of radius `radius` about `centre`, as rings of particles
+/// about Δx apart at radii R − (k + ½)Δx, k = 0..`layers` (the support's thickness; the
+/// middle stays empty, since no fluid reaches it): a round surface, where a disc cut out of
+/// the lattice would leave steps of Δx. Each particle stands for about Δx² of the disc.
+pub fn disc(centre: Vector<2>, radius: f64, dx: f64, layers: usize) -> Vec<Vector<2>> {
+    let mut x = Vec::new();
+    for k in 0..layers {
+        let r = radius - (k as f64 + 0.5) * dx;
+        if r <= 0.0 {
+            x.push(centre);
+            break;
+        }
+        let count = ((2.0 * std::f64::consts::PI * r / dx).round() as usize).max(1);
+        for i in 0..count {
+            let angle = 2.0 * std::f64::consts::PI * (i as f64 + 0.5 * (k % 2) as f64) / count as f64;
+            x.push(centre + Vector::<2>::new(r * angle.cos(), r * angle.sin()));
+        }
+    }
+    x
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -89,5 +110,16 @@ mod tests {
         assert_eq!((x[5].x, x[5].y), (1.25, -0.25));
         assert_eq!(wall_layers(0.1, 0.1), 3);
         assert_eq!(wall_layers(0.15, 0.1), 5);
+    }
+
+    #[test]
+    fn a_disc_is_rings_a_spacing_apart() {
+        let (centre, dx) = (Vector::<2>::new(0.5, 0.5), 0.02);
+        let x = disc(centre, 0.1, dx, 3);
+        let radii: Vec<f64> = x.iter().map(|p| (p - centre).norm()).collect();
+        assert!(radii.iter().all(|r| *r < 0.1 && *r > 0.1 - 3.0 * dx));
+        // About one particle per Δx² of the annulus it stands for.
+        let area = std::f64::consts::PI * (0.1f64.powi(2) - (0.1 - 3.0 * dx).powi(2));
+        assert!((x.len() as f64 * dx * dx / area - 1.0).abs() < 0.05, "{} particles", x.len());
     }
 }

@@ -2,8 +2,9 @@
 //! picks them from. Adding a case is a file here and a line in [`ALL`]; the run driver does
 //! not change.
 
-mod build;
+pub mod build;
 pub mod cavity;
+pub mod driven_box;
 pub mod hydrostatic_tank;
 pub mod poiseuille;
 mod reference;
@@ -69,6 +70,15 @@ pub const ALL: &[CaseEntry] = &[
         default_scheme: "edac",
         default_tf: "10",
         launch: |values, launch| crate::run::launch(&cavity::Cavity::from_values(values)?, launch),
+    },
+    CaseEntry {
+        name: "driven-box",
+        about: "confined 2D turbulence stirred by a cylinder on a Lissajous path (Monaghan 2017): energy and enstrophy",
+        dimension: 2,
+        parameters: &driven_box::PARAMETERS,
+        default_scheme: "edac",
+        default_tf: "10",
+        launch: |values, launch| crate::run::launch(&driven_box::DrivenBox::from_values(values)?, launch),
     },
 ];
 

@@ -19,6 +19,7 @@
 //! # Ok::<(), String>(())
 //! ```
 
+pub mod domain;
 mod output;
 mod progress;
 mod summary;
@@ -35,7 +36,7 @@ use schemes::{FluidParameters, WallCondition};
 use sph_runtime::dsl::System;
 use sph_runtime::integrator::IntegratorKind;
 use sph_runtime::io::{SolverInfo, read_snapshot};
-use sph_runtime::solver::{Scheme, Solver, TimeStep};
+use sph_runtime::solver::{PrescribedMotion, Scheme, Solver, TimeStep};
 use sph_runtime::{KernelKind, ParticleSet};
 
 use crate::case::{Case, Finished, Fluid, History};
@@ -169,7 +170,15 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
     let err = |e: sph_runtime::SphError| e.to_string();
     let fluid = case.fluid();
     let parameters = fluid_parameters(&fluid, case.time_step(), settings);
-    let scheme = build(&parameters);
+    let mut scheme = build(&parameters);
+    // Bodies move first in every evaluation, and again after the step, so that an output
+    // shows them where they are at its time.
+    for (set, motion) in case.motions() {
+        scheme.stages.insert(0, Box::new(PrescribedMotion::new(&set, motion)));
+    }
+    for (set, motion) in case.motions() {
+        scheme.post_step.push(Box::new(PrescribedMotion::new(&set, motion)));
+    }
     // A property an equation writes and nothing reads is most often a misspelt name: the
     // model ran and did nothing. Said on every run, and kept in the summary.
     let warnings: Vec<String> = scheme.unread_properties(READ_BY_THE_DRIVER).iter().map(ToString::to_string).collect();
@@ -189,9 +198,7 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
             let mut particles = case.particles().map_err(err)?;
             // The domain travels with the snapshots, for the analysis commands.
             for set in particles.sets_mut() {
-                set.set_constant("domain_lo", domain.lo().as_slice().to_vec());
-                set.set_constant("domain_hi", domain.hi().as_slice().to_vec());
-                set.set_constant("domain_periodic", domain.periodic_axes().map(|p| f64::from(u8::from(p))).to_vec());
+                domain::store(set, &domain);
             }
             (particles, SolverInfo { t: 0.0, dt: 0.0, count: 0 }, empty)
         }

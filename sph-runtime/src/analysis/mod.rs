@@ -13,6 +13,7 @@ pub mod diagnostics;
 pub mod fft;
 pub mod fit;
 pub mod ftle;
+pub mod gradient;
 pub mod grid;
 pub mod interpolate;
 pub mod probe;

@@ -2,12 +2,14 @@
 //! checks that stop a run cleanly on NaN or on particles leaving the domain.
 
 mod health;
+mod motion;
 mod scheme;
 mod time_step;
 mod timings;
 mod unread;
 
 pub use health::{check_finite, check_motion};
+pub use motion::{Motion, PrescribedMotion, REFERENCE_POSITION, RigidMotion, smooth_start};
 pub use scheme::Scheme;
 pub use time_step::TimeStep;
 pub use timings::{CHECKS, INTEGRATOR, NEIGHBOURS, Timings};

@@ -196,7 +196,15 @@ pub fn scalar_field(
         .build_cartesian_2d(xs.0..xs.1, ys.0..ys.1)
         .map_err(|e| fail(&e))?;
     chart.configure_mesh().x_desc("x").y_desc("y").label_style(("sans-serif", 14)).draw().map_err(|e| fail(&e))?;
-    let size = (600.0 / (points.len() as f64).sqrt()).clamp(1.0, 6.0) as i32;
+    // A dot about the particles' spacing across, the spacing from the area the points cover.
+    let finite: Vec<&(f64, f64, f64)> = points.iter().filter(|p| p.2.is_finite()).collect();
+    let (x_lo, x_hi, y_lo, y_hi) =
+        finite.iter().fold((f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY), |(a, b, c, d), p| {
+            (a.min(p.0), b.max(p.0), c.min(p.1), d.max(p.1))
+        });
+    let spacing = ((x_hi - x_lo) * (y_hi - y_lo) / finite.len().max(1) as f64).sqrt();
+    let pixels = 640.0 * spacing / (xs.1 - xs.0).max(ys.1 - ys.0);
+    let size = (0.5 * pixels).clamp(1.0, 6.0) as i32;
     chart
         .draw_series(points.iter().filter(|p| p.2.is_finite()).map(|&(x, y, v)| {
             let s = ((v - lo) / span).clamp(0.0, 1.0);
@@ -302,8 +310,8 @@ pub struct Chart {
     pub x_label: String,
     /// The y axis.
     pub y_label: String,
-    /// The series, in distinct colours (the first black when it is a reference: label
-    /// starting with `exact` or drawn as circles).
+    /// The series, in distinct colours: references (labels starting with `exact`, or drawn
+    /// as circles) in black, then grey and dark colours, the computed ones in bright colours.
     pub series: Vec<Series>,
 }
 
@@ -350,11 +358,14 @@ pub fn charts(path: &Path, charts: &[Chart]) -> Result<(), String> {
             .label_style(("sans-serif", 14))
             .draw()
             .map_err(|e| fail(&e))?;
-        let mut colours = 0;
+        // References in black, then greys and dark colours; computations in bright ones.
+        let references = [BLACK, RGBColor(130, 130, 130), RGBColor(150, 70, 0), RGBColor(100, 0, 140)];
+        let (mut colours, mut referenced) = (0, 0);
         for series in &chart.series {
             let reference = series.label.starts_with("exact") || series.mark == Mark::Circles;
             let colour = if reference {
-                BLACK.to_rgba()
+                referenced += 1;
+                references[(referenced - 1) % references.len()].to_rgba()
             } else {
                 colours += 1;
                 Palette99::pick(colours).to_rgba()
@@ -368,7 +379,8 @@ pub fn charts(path: &Path, charts: &[Chart]) -> Result<(), String> {
             let mark = series.mark;
             drawn.map_err(|e| fail(&e))?.label(series.label.as_str()).legend(move |(x, y)| match mark {
                 Mark::Line => PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)).into_dyn(),
-                _ => Circle::new((x + 10, y), 4, colour.filled()).into_dyn(),
+                Mark::Dots => Circle::new((x + 10, y), 3, colour.filled()).into_dyn(),
+                Mark::Circles => Circle::new((x + 10, y), 4, colour.stroke_width(1)).into_dyn(),
             });
         }
         plot.configure_series_labels()

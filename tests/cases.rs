@@ -14,6 +14,7 @@ const QUICK: &[(&str, &str)] = &[
     ("poiseuille", "--nx 10"),
     ("hydrostatic-tank", "--nx 8"),
     ("cavity", "--nx 10"),
+    ("dam-break", "--nx 8"),
     ("driven-box", "--nx 20"),
 ];
 

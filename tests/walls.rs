@@ -31,8 +31,9 @@ fn the_hydrostatic_tank_holds_its_column() {
     assert!(s["min_clearance"] > 0.0, "a fluid particle is in a wall: {}", s["min_clearance"]);
     assert!(s["max_fluid_velocity"] < 0.005, "the column creeps at {}", s["max_fluid_velocity"]);
     // delta-plus holds the column out of the walls, but its shifting keeps it moving at
-    // 1-3 % of √(gH) and the bottom pressure 1-3 % high (measured +2.6 % at t = 3, max |v|
-    // 0.022, clearance 0.014; docs/validation.md): only the walls are checked here.
+    // about 1 % of √(gH) and the bottom pressure 1-3 % high (measured with α = 0.24: +2.5 % at
+    // t = 3, max |v| 0.0085, clearance 0.014; without the artificial viscosity max |v| 0.028;
+    // docs/validation.md): only the walls are checked here.
     let s = run("sph run hydrostatic-tank --scheme delta-plus --nx 20 --tf 3");
     assert!(s["min_clearance"] > 0.0, "delta-plus: a fluid particle is in a wall: {}", s["min_clearance"]);
 }
@@ -83,4 +84,38 @@ fn the_cavity_reaches_ghias_centre_lines() {
     let s = run("sph run cavity --scheme tvf --nx 50 --re 100 --tf 6 --outputs 6");
     assert!(s["ghia_rms_error_u"] < 0.02, "u: {}", s["ghia_rms_error_u"]);
     assert!(s["ghia_rms_error_v"] < 0.02, "v: {}", s["ghia_rms_error_v"]);
+}
+
+#[test]
+fn the_dam_break_front_runs_within_the_experiments_scatter() {
+    // The surge front to T = t √(2g/a) = 3 at nx = 20 against all the experimental points
+    // (Martin & Moyce's two columns and Koshizuka & Oka), relative rms of Z: measured 5.4 %
+    // (wcsph) and 4.2 % (delta-plus). The experiments differ from each other by 2 to 6.6 %
+    // (relative rms where they overlap), the bound here. The computed fronts run ahead of the
+    // experiments and more so at finer resolution (docs/validation.md).
+    for scheme in ["wcsph", "delta-plus"] {
+        let s = run(&format!("sph run dam-break --scheme {scheme} --nx 20 --outputs 44"));
+        assert!(s["front_rms_relative_error"] < 0.066, "{scheme}: {}", s["front_rms_relative_error"]);
+        assert!(s["front_rms_error"] < 0.2, "{scheme}: {} a", s["front_rms_error"]);
+    }
+}
+
+#[test]
+fn gotohs_wall_damping_acts_only_when_the_filter_is_wider_than_two_spacings() {
+    // ν_t = min(C_s Δ, κ d_wall)² |S| with C_s = 0.1, κ = 0.4 (survey 2.24) against
+    // Smagorinsky's (C_s Δ)² |S| with C_s = 0.12 on the same flow: the first fluid row is
+    // Δx/2 from the wall's surface, so κ d_wall ≥ 0.2 Δx, and at Δ = Δx no particle is
+    // damped: the ratio is (0.1/0.12)², to the 1e-5 by which the two flows differ (their
+    // eddy viscosities differ; measured 0.694455 against 0.694444). At Δ = h = 2.5 Δx the
+    // first rows are damped (measured: the mean ratio 0.6855).
+    let eddy = |options: &str, model: &str| {
+        let s = run(&format!("sph run poiseuille --nx 20 --tf 0.5 --outputs 1 --turbulence {model} {options}"));
+        s["mean_eddy_viscosity"]
+    };
+    let undamped = (0.1f64 / 0.12).powi(2);
+    let ratio = eddy("", "wall-smagorinsky") / eddy("", "smagorinsky");
+    assert!((ratio / undamped - 1.0).abs() < 1e-4, "Δ = Δx: {ratio} against {undamped}");
+    let wide = "--hdx 2.5 --kernel wendland-c2 --filter-width h";
+    let ratio = eddy(wide, "wall-smagorinsky") / eddy(wide, "smagorinsky");
+    assert!(ratio < 0.99 * undamped, "Δ = 2.5 Δx: {ratio} against {undamped}");
 }

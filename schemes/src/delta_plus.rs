@@ -2,7 +2,8 @@
 //! compressible SPH with the δ-SPH density diffusion (Antuono et al. 2010, Marrone et al.
 //! 2011; δ = 0.1) on the renormalised density gradient (Bonet & Lok correction, 2.110-2.111),
 //! the linear equation of state, the symmetric pressure gradient (2.34), Morris viscosity
-//! (2.52), and the δ⁺ particle shifting applied after each step.
+//! (2.52), δ-SPH's artificial viscosity (Marrone et al. 2011, eq. 2; α of the case, 0 by
+//! default) and the δ⁺ particle shifting applied after each step.
 //!
 //! The shifting is computed with the rates (for PEC at the half step) and applied to the
 //! positions after the step; the paper's Taylor correction of the other fields for the
@@ -17,10 +18,11 @@
 //!    of the kernel-support matrix, and the kernel-sum gradient, for the shifting;
 //! 5. the model's stages;
 //! 6. `rates` (fluid ← fluid): continuity, the density diffusion (fluid–fluid pairs only, as
-//!    TrixiParticles and PySPH do), pressure gradient, body force, Morris viscosity, the
-//!    shifting, the model's term; with the solids as sources, continuity, pressure gradient,
-//!    Morris' viscosity against the ghost velocity (no slip) and the shifting (the walls
-//!    complete the particle concentration, so particles are not shifted into them);
+//!    TrixiParticles and PySPH do), pressure gradient, body force, Morris and artificial
+//!    viscosity, the shifting, the model's term; with the solids as sources, continuity,
+//!    pressure gradient, Morris' viscosity against the ghost velocity (no slip), the
+//!    artificial viscosity and the shifting (the walls complete the particle concentration,
+//!    so particles are not shifted into them);
 //! 7. with a free surface, `free-surface shifting` (fluid): no shift on the surface, and
 //!    only along it near it (Sun et al. 2017, §2.3);
 //! 8. after the step, `shifting` (fluid): the positions move by the shift.
@@ -29,7 +31,8 @@
 
 use equations::basic::{BodyForce, ContinuityEquation, LinearEquationOfState, MorrisViscosity, PressureGradient};
 use equations::delta::{
-    ApplyShifting, DeltaPlusShifting, DeltaSphDensityDiffusion, FreeSurfaceIndicator, FreeSurfaceShifting,
+    ApplyShifting, DeltaPlusShifting, DeltaSphArtificialViscosity, DeltaSphDensityDiffusion, FreeSurfaceIndicator,
+    FreeSurfaceShifting,
 };
 use equations::gradient::{CorrectedKernelGradient, CorrectionMatrix, DensityGradient};
 use equations::walls::MorrisWallViscosity;
@@ -58,6 +61,7 @@ pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, ke
     }
     stages.extend(model.stages(p, kernel));
     let shifting = DeltaPlusShifting::new(&kernel, p.dx, p.h, cfl, mach);
+    let artificial = DeltaSphArtificialViscosity { alpha: p.artificial_viscosity, c0: p.c0, rho0: p.rho0 };
     let rates = Group::new(
         "rates",
         fluid,
@@ -69,6 +73,7 @@ pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, ke
             PressureGradient,
             BodyForce { g: p.body_force::<D>(), ramp: p.body_force_ramp },
             MorrisViscosity { nu: p.nu },
+            artificial,
             shifting,
             model.rates(p),
         ),
@@ -77,10 +82,13 @@ pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, ke
     stages.push(match (solids.is_empty(), p.wall) {
         (true, _) => rates.boxed(),
         (false, WallCondition::NoSlip) => rates
-            .with_sources(&solids, (ContinuityEquation, PressureGradient, MorrisWallViscosity { nu: p.nu }, shifting))
+            .with_sources(
+                &solids,
+                (ContinuityEquation, PressureGradient, MorrisWallViscosity { nu: p.nu }, artificial, shifting),
+            )
             .boxed(),
         (false, WallCondition::FreeSlip) => {
-            rates.with_sources(&solids, (ContinuityEquation, PressureGradient, shifting)).boxed()
+            rates.with_sources(&solids, (ContinuityEquation, PressureGradient, artificial, shifting)).boxed()
         }
     });
     if p.free_surface {

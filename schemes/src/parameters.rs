@@ -23,8 +23,9 @@ pub struct FluidParameters {
     /// Background pressure of the transport-velocity schemes (p_b = ρ0 c0² in PySPH's
     /// Taylor-Green example).
     pub background_pressure: f64,
-    /// The coefficient α of Monaghan's artificial viscosity in the continuity schemes
-    /// (wcsph, delta-plus), 0 for none; free-surface flows take 0.02-0.1.
+    /// The coefficient α of the artificial viscosity of the continuity schemes, 0 for none:
+    /// Monaghan's in wcsph (free-surface flows take 0.1), δ-SPH's in delta-plus (Marrone et
+    /// al. take 0.01 to 0.02).
     pub artificial_viscosity: f64,
     /// The flow's velocity scale U (for the Mach number U/c0).
     pub velocity_scale: f64,

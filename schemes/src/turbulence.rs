@@ -201,8 +201,8 @@ fn stages<const D: usize, K: Kernel<D>>(
     let mut stages = Vec::new();
     if turbulence.model == TurbulenceModel::WallSmagorinsky {
         let walls: Vec<&str> = p.solids.iter().map(String::as_str).collect();
-        let beyond = WallDistance { beyond: kernel.support(p.h) };
-        stages.push(Group::new("wall distance", fluid, &walls, kernel, (beyond,)).boxed());
+        let distance = WallDistance { beyond: kernel.support(p.h), surface: 0.5 * p.dx };
+        stages.push(Group::new("wall distance", fluid, &walls, kernel, (distance,)).boxed());
     }
     if turbulence.corrected_gradient {
         stages.push(Group::new("correction matrix", fluid, &[fluid], kernel, (CorrectionMatrix,)).boxed());

@@ -32,7 +32,8 @@ pub struct Fluid {
     pub velocity_scale: f64,
     /// Background pressure of the transport-velocity schemes.
     pub background_pressure: f64,
-    /// Monaghan's artificial viscosity α for the continuity schemes (0: none).
+    /// The artificial viscosity α of the continuity schemes (0: none): Monaghan's in wcsph,
+    /// δ-SPH's in delta-plus.
     pub artificial_viscosity: f64,
     /// Particle spacing Δx.
     pub dx: f64,

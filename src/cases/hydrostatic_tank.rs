@@ -5,7 +5,8 @@
 //! entering them, and the free surface must stay at rest.
 //!
 //! Here H = 1, the tank 2H wide, g = 1, ρ0 = 1, c0 = 10 √(gH), ν = √(gH) H/Re with Re = 100,
-//! h = 1.2 Δx and Monaghan's artificial viscosity α = 0.24 (PySPH's settings). The column
+//! h = 1.2 Δx and Monaghan's artificial viscosity α = 0.24 (PySPH's settings; delta-plus
+//! takes the same α in δ-SPH's artificial viscosity). The column
 //! starts at rest at the reference density ρ0 on a lattice of spacing Δx (every particle of
 //! mass ρ0 Δx², so the bottom pressure at equilibrium is exactly ρ0 g H whatever the
 //! compression), and gravity is switched on smoothly over t √(g/H) = 1, as PySPH does: so
@@ -36,7 +37,7 @@ pub const PARAMETERS: [Parameter; 5] = [
     Parameter::optional("c0", "Sound speed c0 (default 10 √(gH))", Rule::Positive),
     Parameter::new(
         "alpha",
-        "Monaghan's artificial viscosity α (wcsph)",
+        "Artificial viscosity α (Monaghan's in wcsph, δ-SPH's in delta-plus)",
         "0.24",
         Rule::Within { lo: 0.0, hi: 10.0, what: "the artificial viscosity α is" },
     ),

@@ -4,6 +4,7 @@
 
 pub mod build;
 pub mod cavity;
+pub mod dam_break;
 pub mod driven_box;
 pub mod hydrostatic_tank;
 pub mod poiseuille;
@@ -70,6 +71,15 @@ pub const ALL: &[CaseEntry] = &[
         default_scheme: "edac",
         default_tf: "10",
         launch: |values, launch| crate::run::launch(&cavity::Cavity::from_values(values)?, launch),
+    },
+    CaseEntry {
+        name: "dam-break",
+        about: "2D dam break, free surface: the surge front against Martin & Moyce (1952) and Koshizuka & Oka (1996)",
+        dimension: 2,
+        parameters: &dam_break::PARAMETERS,
+        default_scheme: "wcsph",
+        default_tf: "2.2",
+        launch: |values, launch| crate::run::launch(&dam_break::DamBreak::from_values(values)?, launch),
     },
     CaseEntry {
         name: "driven-box",

@@ -38,6 +38,29 @@ pub fn ghia(re: f64) -> Option<(Profile, Profile)> {
     Some((tables.next()?, tables.next()?))
 }
 
+/// Surge-front data of a dam break: (T, Z) rows of `text`, lines with `#` being comments.
+fn front(text: &str) -> Vec<(f64, f64)> {
+    text.lines()
+        .map(str::trim)
+        .filter(|l| !l.starts_with('#') && !l.is_empty())
+        .filter_map(|l| {
+            let mut cells = l.split_whitespace().filter_map(|c| c.parse().ok());
+            Some((cells.next()?, cells.next()?))
+        })
+        .collect()
+}
+
+/// The dam-break surge front against time, T = t √(2g/a), Z = z/a, for a column of width a
+/// and height 2a: Martin & Moyce (1952) at a = 1.125 in and 2.25 in, and Koshizuka & Oka
+/// (1996), each with its label.
+pub fn dam_break_front() -> Vec<(&'static str, Vec<(f64, f64)>)> {
+    vec![
+        ("Martin & Moyce 1952, a = 1.125 in", front(include_str!("../../assets/reference/dambreak_mm_data_1.txt"))),
+        ("Martin & Moyce 1952, a = 2.25 in", front(include_str!("../../assets/reference/dambreak_mm_data_2.txt"))),
+        ("Koshizuka & Oka 1996", front(include_str!("../../assets/reference/dambreak_ko_data.txt"))),
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -52,5 +75,14 @@ mod tests {
         let (u, _) = ghia(3200.0).unwrap();
         assert_eq!(u[9], (0.4531, -0.08636));
         assert!(ghia(250.0).is_none());
+    }
+
+    #[test]
+    fn the_dam_break_data_are_read() {
+        let data = dam_break_front();
+        assert_eq!(data.len(), 3);
+        assert_eq!(data[0].1[0], (0.849, 1.245));
+        assert_eq!(data[2].1[0], (0.0, 1.0));
+        assert!(data.iter().all(|(_, rows)| rows.len() > 5));
     }
 }

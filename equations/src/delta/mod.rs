@@ -1,6 +1,6 @@
 //! The δ-SPH family: density diffusion (Antuono et al. 2010, doi:10.1016/j.cpc.2009.11.002;
 //! Marrone et al. 2011, doi:10.1016/j.cma.2010.12.016) and the particle shifting of δ⁺-SPH
-//! (Sun et al. 2017, doi:10.1016/j.cma.2016.10.028).
+//! (Sun et al. 2017, doi:10.1016/j.cma.2016.10.028), and δ-SPH's artificial viscosity.
 //!
 //! The diffusion needs the renormalised density gradient: [`CorrectionMatrix`] in one
 //! group, [`CorrectedKernelGradient`] and [`DensityGradient`] in the next, then
@@ -14,7 +14,9 @@
 mod density_diffusion;
 mod free_surface;
 mod shifting;
+mod viscosity;
 
 pub use density_diffusion::DeltaSphDensityDiffusion;
 pub use free_surface::{FreeSurfaceIndicator, FreeSurfaceShifting};
 pub use shifting::{ApplyShifting, DeltaPlusShifting};
+pub use viscosity::DeltaSphArtificialViscosity;

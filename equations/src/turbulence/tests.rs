@@ -258,7 +258,7 @@ fn the_stress_force_conserves_momentum_in_a_periodic_box() {
 }
 
 #[test]
-fn wall_distance_is_the_nearest_wall_particle_or_beyond() {
+fn wall_distance_is_to_the_surface_over_the_nearest_wall_particle_or_beyond() {
     let x = [0.0, 0.3, 2.0].map(Vector::<1>::new).to_vec();
     let mut fluid_set = fluid(x, 0.5, 1.0, 1.0, &[("wall_distance", PropertyKind::Scalar)]);
     fluid_set.set_scalar("id", vec![0.0, 1.0, 2.0]).unwrap();
@@ -269,12 +269,19 @@ fn wall_distance_is_the_nearest_wall_particle_or_beyond() {
     particles.add(fluid_set).unwrap();
     particles.add(wall).unwrap();
     let mut sys = System::new(particles, open(), 2.0).unwrap();
-    Group::new("wall", FLUID, &["wall"], sph_runtime::kernel::CubicSpline, (WallDistance { beyond: 1.0 },))
-        .boxed()
-        .run(&mut sys, 0.0, 0.0)
-        .unwrap();
+    Group::new(
+        "wall",
+        FLUID,
+        &["wall"],
+        sph_runtime::kernel::CubicSpline,
+        (WallDistance { beyond: 1.0, surface: 0.1 },),
+    )
+    .boxed()
+    .run(&mut sys, 0.0, 0.0)
+    .unwrap();
     let d = scalar(&sys, "wall_distance");
-    close(d[0], 0.2, "particle at 0");
-    close(d[1], 0.5, "particle at 0.3");
+    // The surface 0.1 in front of the wall particle at −0.2: at −0.1.
+    close(d[0], 0.1, "particle at 0");
+    close(d[1], 0.4, "particle at 0.3");
     assert_eq!(d[2], 1.0, "no wall within reach");
 }

@@ -42,7 +42,9 @@ impl WallDampedSmagorinsky {
     }
 }
 
-/// The distance from each particle to the nearest wall particle, d_wall of (2.24), or
+/// The distance from each particle to the wall's surface, d_wall of (2.24): the distance to
+/// the nearest wall particle less `surface`, the depth of the wall's first layer of particles
+/// under its surface (Δx/2 for walls in layers of spacing Δx, as SPHinXsys measures it), or
 /// `beyond` when no wall particle is within the search radius.
 ///
 /// Run on the fluid with the wall set as source; with no source it leaves `beyond` (take the
@@ -50,11 +52,18 @@ impl WallDampedSmagorinsky {
 /// wall length κ d_wall is shorter than C_s Δ only within C_s Δ/κ = Δ/4 of a wall, well
 /// inside the support.
 ///
+/// That is also why the damping never acts on a particle discretisation at the survey's
+/// constants: the first fluid particles sit Δx/2 from the surface, where κ d_wall = 0.2 Δx
+/// exceeds C_s Δ = 0.1 Δx (0.13 Δx with Δ = h = 1.3 Δx), so the model is Smagorinsky's at
+/// every particle unless Δ ≥ 2Δx (docs/validation.md).
+///
 /// Writes `wall_distance`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WallDistance {
     /// The distance reported when no wall particle is within the search radius.
     pub beyond: f64,
+    /// The depth of the wall's first layer of particles under its surface.
+    pub surface: f64,
 }
 
 #[equation]
@@ -64,6 +73,6 @@ impl WallDistance {
     }
 
     fn interact(&self, d_wall_distance: &mut f64, rij: f64) {
-        *d_wall_distance = d_wall_distance.min(rij);
+        *d_wall_distance = d_wall_distance.min((rij - self.surface).max(0.0));
     }
 }

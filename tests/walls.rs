@@ -79,8 +79,9 @@ fn free_slip_lets_the_channel_flow_slip() {
 fn the_cavity_reaches_ghias_centre_lines() {
     // Re = 100 at 50 × 50 with tvf (PySPH's cavity scheme): the rms difference from Ghia et
     // al.'s points on both centre lines, in units of the lid speed. Measured at t = 6:
-    // 0.0127 (u) and 0.0110 (v), falling (0.0165, 0.0122 at t = 5); the bound is
-    // 0.02 U. edac gets 0.012 and 0.008 at t = 6, noisier in time (docs/validation.md).
+    // 0.0140 (u) and 0.0152 (v) (at t = 10: 0.0190 and 0.0159); the bound is 0.02 U.
+    // edac gets 0.0119 and 0.0080 at t = 6, 0.0147 and 0.0081 at t = 10, in 1.3 times tvf's
+    // time (docs/validation.md).
     let s = run("sph run cavity --scheme tvf --nx 50 --re 100 --tf 6 --outputs 6");
     assert!(s["ghia_rms_error_u"] < 0.02, "u: {}", s["ghia_rms_error_u"]);
     assert!(s["ghia_rms_error_v"] < 0.02, "v: {}", s["ghia_rms_error_v"]);

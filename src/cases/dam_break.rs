@@ -40,12 +40,7 @@ pub const PARAMETERS: [Parameter; 5] = [
     Parameter::optional("re", "Reynolds number √(g a) a / ν (default: inviscid, ν = 0)", Rule::Positive),
     Parameter::new("hdx", "h / Δx", "1.3", Rule::Positive),
     Parameter::optional("c0", "Sound speed c0 (default 10 √(2g·2a))", Rule::Positive),
-    Parameter::new(
-        "alpha",
-        "Artificial viscosity α (Monaghan's in wcsph, δ-SPH's in delta-plus)",
-        "0.1",
-        Rule::Within { lo: 0.0, hi: 10.0, what: "the artificial viscosity α is" },
-    ),
+    super::artificial_viscosity("0.1"),
 ];
 
 /// Gravity.

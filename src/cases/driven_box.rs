@@ -9,7 +9,9 @@
 //! path alone spans [0.25, 0.75] (ERRATA: the true value is not in the survey, and Monaghan's
 //! paper was not reachable); R = 0.1 leaves 0.15 between the cylinder and a wall at the path's
 //! ends, 7 particles at nx = 50. Re = U (2R)/ν with U = A (2π/P) √5, the cylinder's largest
-//! speed; c0 = 10 U. The cylinder and the walls are particle sets with Adami's condition; the
+//! speed; c0 = 10 U; artificial viscosity α = 0.02 (Marrone et al.'s δ-SPH value: wcsph
+//! without one gains energy until a particle leaves the box, at t ≈ 5 at nx = 50; edac and
+//! tvf have none). The cylinder and the walls are particle sets with Adami's condition; the
 //! cylinder is rings of particles inside its radius ([`disc`]), the fluid the lattice outside.
 //!
 //! Diagnostics: the kinetic energy and the enstrophy Z = ½ Σ (m/ρ) ω² of the fluid (ω from the
@@ -30,7 +32,7 @@ use crate::case::{Case, Finished, Fluid, Parameter, Rule, Value, Values};
 use crate::plot::{self, Chart, Mark, Series};
 
 /// The case's parameters on the command line.
-pub const PARAMETERS: [Parameter; 8] = [
+pub const PARAMETERS: [Parameter; 9] = [
     Parameter::new(
         "nx",
         "Particles across the box",
@@ -54,6 +56,7 @@ pub const PARAMETERS: [Parameter; 8] = [
     Parameter::new("ramp", "Time over which the cylinder starts", "0.5", Rule::Positive),
     Parameter::new("hdx", "h / Δx", "1", Rule::Positive),
     Parameter::optional("c0", "Sound speed c0 (default 10 U)", Rule::Positive),
+    super::artificial_viscosity("0.02"),
 ];
 
 /// The case.
@@ -75,6 +78,8 @@ pub struct DrivenBox {
     pub hdx: f64,
     /// Sound speed.
     pub c0: f64,
+    /// Artificial viscosity α.
+    pub alpha: f64,
 }
 
 impl DrivenBox {
@@ -89,6 +94,7 @@ impl DrivenBox {
             ramp: values.real("ramp"),
             hdx: values.real("hdx"),
             c0: 0.0,
+            alpha: values.real("alpha"),
         };
         case.c0 = values.optional_real("c0").unwrap_or(10.0 * case.speed());
         if case.amplitude + case.radius > 0.5 - 2.0 * case.dx() {
@@ -152,12 +158,14 @@ impl Case<2> for DrivenBox {
             ("ramp", Value::Real(self.ramp)),
             ("hdx", Value::Real(self.hdx)),
             ("c0", Value::Real(self.c0)),
+            ("alpha", Value::Real(self.alpha)),
         ])
     }
 
     fn fluid(&self) -> Fluid {
         let mut fluid = Fluid::new(1.0, self.c0, self.nu(), self.speed(), self.dx(), self.h());
         fluid.solids = vec!["wall".into(), "cylinder".into()];
+        fluid.artificial_viscosity = self.alpha;
         fluid
     }
 

@@ -35,12 +35,7 @@ pub const PARAMETERS: [Parameter; 5] = [
     Parameter::new("re", "Reynolds number √(gH) H / ν", "100", Rule::Positive),
     Parameter::new("hdx", "h / Δx", "1.2", Rule::Positive),
     Parameter::optional("c0", "Sound speed c0 (default 10 √(gH))", Rule::Positive),
-    Parameter::new(
-        "alpha",
-        "Artificial viscosity α (Monaghan's in wcsph, δ-SPH's in delta-plus)",
-        "0.24",
-        Rule::Within { lo: 0.0, hi: 10.0, what: "the artificial viscosity α is" },
-    ),
+    super::artificial_viscosity("0.24"),
 ];
 
 /// Gravity.

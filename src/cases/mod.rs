@@ -11,7 +11,7 @@ pub mod poiseuille;
 mod reference;
 pub mod tgv2d;
 
-use crate::case::{Parameter, Values};
+use crate::case::{Parameter, Rule, Values};
 use crate::driver::Outcome;
 use crate::run::Launch;
 
@@ -91,6 +91,17 @@ pub const ALL: &[CaseEntry] = &[
         launch: |values, launch| crate::run::launch(&driven_box::DrivenBox::from_values(values)?, launch),
     },
 ];
+
+/// The parameter `alpha` of the cases with walls, the artificial viscosity of the continuity
+/// schemes (`Fluid::artificial_viscosity`), with its default.
+pub const fn artificial_viscosity(default: &'static str) -> Parameter {
+    Parameter::new(
+        "alpha",
+        "Artificial viscosity α (Monaghan's in wcsph, δ-SPH's in delta-plus; edac and tvf have none)",
+        default,
+        Rule::Within { lo: 0.0, hi: 10.0, what: "the artificial viscosity α is" },
+    )
+}
 
 /// The case called `name`, or the error listing the cases.
 pub fn find(name: &str) -> Result<&'static CaseEntry, String> {

@@ -41,7 +41,7 @@ use sph_runtime::dsl::Group;
 use sph_runtime::solver::Scheme;
 
 use crate::walls::{self, WallDensity};
-use crate::{FluidParameters, Model, WallCondition};
+use crate::{FluidParameters, Model};
 
 /// The scheme; the Courant and Mach numbers of `p` scale the shifting (Sun et al. 2017,
 /// eq. 26).
@@ -78,19 +78,12 @@ pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, ke
             model.rates(p),
         ),
     );
-    let solids = walls::sources(p);
-    stages.push(match (solids.is_empty(), p.wall) {
-        (true, _) => rates.boxed(),
-        (false, WallCondition::NoSlip) => rates
-            .with_sources(
-                &solids,
-                (ContinuityEquation, PressureGradient, MorrisWallViscosity { nu: p.nu }, artificial, shifting),
-            )
-            .boxed(),
-        (false, WallCondition::FreeSlip) => {
-            rates.with_sources(&solids, (ContinuityEquation, PressureGradient, artificial, shifting)).boxed()
-        }
-    });
+    stages.push(walls::rates(
+        rates,
+        p,
+        (ContinuityEquation, PressureGradient, MorrisWallViscosity { nu: p.nu }, artificial, shifting),
+        (ContinuityEquation, PressureGradient, artificial, shifting),
+    ));
     if p.free_surface {
         let filter = FreeSurfaceShifting::default();
         stages.push(Group::new("free-surface shifting", fluid, &[], kernel, (filter,)).boxed());

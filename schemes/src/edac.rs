@@ -32,7 +32,7 @@ use sph_runtime::integrator::{Integrated, Integrator};
 use sph_runtime::solver::Scheme;
 
 use crate::walls::{self, WallDensity};
-use crate::{FluidParameters, Model, WallCondition};
+use crate::{FluidParameters, Model};
 
 /// The scheme.
 pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, kernel: K, model: &M) -> Scheme<D> {
@@ -63,14 +63,7 @@ pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, ke
             model.rates(p),
         ),
     );
-    let solids = walls::sources(p);
-    stages.push(match (solids.is_empty(), p.wall) {
-        (true, _) => rates.boxed(),
-        (false, WallCondition::NoSlip) => {
-            rates.with_sources(&solids, (pressure, TvfWallViscosity { nu: p.nu }, evolution)).boxed()
-        }
-        (false, WallCondition::FreeSlip) => rates.with_sources(&solids, (pressure, evolution)).boxed(),
-    });
+    stages.push(walls::rates(rates, p, (pressure, TvfWallViscosity { nu: p.nu }, evolution), (pressure, evolution)));
     Scheme::new("edac", stages, integrator(p, true), p.time_step.clone())
 }
 

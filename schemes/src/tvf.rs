@@ -26,7 +26,7 @@ use sph_runtime::dsl::Group;
 use sph_runtime::solver::Scheme;
 
 use crate::walls::{self, WallDensity};
-use crate::{FluidParameters, Model, WallCondition};
+use crate::{FluidParameters, Model};
 
 /// The scheme.
 pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, kernel: K, model: &M) -> Scheme<D> {
@@ -52,13 +52,6 @@ pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, ke
             model.rates(p),
         ),
     );
-    let solids = walls::sources(p);
-    stages.push(match (solids.is_empty(), p.wall) {
-        (true, _) => rates.boxed(),
-        (false, WallCondition::NoSlip) => {
-            rates.with_sources(&solids, (pressure, TvfWallViscosity { nu: p.nu })).boxed()
-        }
-        (false, WallCondition::FreeSlip) => rates.with_sources(&solids, (pressure,)).boxed(),
-    });
+    stages.push(walls::rates(rates, p, (pressure, TvfWallViscosity { nu: p.nu }), (pressure,)));
     Scheme::new("tvf", stages, crate::edac::integrator(p, false), p.time_step.clone())
 }

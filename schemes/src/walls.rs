@@ -7,7 +7,7 @@ use equations::walls::{
     AdamiGhostVelocity, AdamiWallPressure, InverseLinearEquationOfState, InverseTaitEquationOfState, WallWeight,
 };
 use sph_runtime::Kernel;
-use sph_runtime::dsl::{Equation, Group, Nothing, Stage};
+use sph_runtime::dsl::{Equation, EquationList, Group, Nothing, Stage};
 
 use crate::{FluidParameters, WallCondition};
 
@@ -76,6 +76,28 @@ fn wall<const D: usize, K: Kernel<D>, G: Equation<D> + 'static, R: Equation<D> +
         (WallWeight, pressure, ghost, density),
     )
     .boxed()
+}
+
+/// A scheme's rates group with the solids of `p` as further sources: their equations
+/// `no_slip` or `free_slip` by the wall condition; the group alone without solids.
+pub fn rates<const D: usize, K, E, N, F>(
+    rates: Group<D, K, E>,
+    p: &FluidParameters,
+    no_slip: N,
+    free_slip: F,
+) -> Box<dyn Stage<D>>
+where
+    K: Kernel<D>,
+    E: EquationList<D> + 'static,
+    N: EquationList<D> + 'static,
+    F: EquationList<D> + 'static,
+{
+    let solids = sources(p);
+    match (solids.is_empty(), p.wall) {
+        (true, _) => rates.boxed(),
+        (false, WallCondition::NoSlip) => rates.with_sources(&solids, no_slip).boxed(),
+        (false, WallCondition::FreeSlip) => rates.with_sources(&solids, free_slip).boxed(),
+    }
 }
 
 /// The solid sets of `p`, as the sources of a group.

@@ -25,7 +25,7 @@ use sph_runtime::integrator::{Integrated, Integrator};
 use sph_runtime::solver::Scheme;
 
 use crate::walls::{self, WallDensity};
-use crate::{FluidParameters, Model, WallCondition};
+use crate::{FluidParameters, Model};
 
 /// The scheme.
 pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, kernel: K, model: &M) -> Scheme<D> {
@@ -49,16 +49,12 @@ pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, ke
             model.rates(p),
         ),
     );
-    let solids = walls::sources(p);
-    stages.push(match (solids.is_empty(), p.wall) {
-        (true, _) => rates.boxed(),
-        (false, WallCondition::NoSlip) => rates
-            .with_sources(&solids, (ContinuityEquation, PressureGradient, MorrisWallViscosity { nu: p.nu }, artificial))
-            .boxed(),
-        (false, WallCondition::FreeSlip) => {
-            rates.with_sources(&solids, (ContinuityEquation, PressureGradient, artificial)).boxed()
-        }
-    });
+    stages.push(walls::rates(
+        rates,
+        p,
+        (ContinuityEquation, PressureGradient, MorrisWallViscosity { nu: p.nu }, artificial),
+        (ContinuityEquation, PressureGradient, artificial),
+    ));
     Scheme::new("wcsph", stages, integrator(p), p.time_step.clone())
 }
 

@@ -2,10 +2,12 @@
 //! picks them from. Adding a case is a file here and a line in [`ALL`]; the run driver does
 //! not change.
 
+pub mod beltrami;
 pub mod build;
 pub mod cavity;
 pub mod dam_break;
 pub mod driven_box;
+mod exact;
 pub mod hydrostatic_tank;
 pub mod poiseuille;
 mod reference;
@@ -89,6 +91,15 @@ pub const ALL: &[CaseEntry] = &[
         default_scheme: "edac",
         default_tf: "10",
         launch: |values, launch| crate::run::launch(&driven_box::DrivenBox::from_values(values)?, launch),
+    },
+    CaseEntry {
+        name: "beltrami",
+        about: "3D triperiodic Beltrami flow (Antuono 2020), an exact solution: decay of max|v| against it",
+        dimension: 3,
+        parameters: &beltrami::PARAMETERS,
+        default_scheme: "edac",
+        default_tf: "1",
+        launch: |values, launch| crate::run::launch(&beltrami::Beltrami::from_values(values)?, launch),
     },
 ];
 

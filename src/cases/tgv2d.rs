@@ -161,14 +161,7 @@ impl TaylorGreen2d {
     /// |v| (mean | |v| − |v_exact| | / mean |v_exact|) and the L1 error of the pressure after
     /// removing the means, over max |p_exact|.
     pub fn errors(&self, fluid: &ParticleSet<2>, t: f64) -> Result<[f64; 3]> {
-        let (x, v, p) = (fluid.vector("x")?, fluid.vector("v")?, fluid.scalar("p")?);
-        let n = x.len() as f64;
-        let exact: Vec<f64> = x.iter().map(|x| self.velocity(x, t).norm()).collect();
-        let l1 = v.iter().zip(&exact).map(|(v, e)| (v.norm() - e).abs()).sum::<f64>() / exact.iter().sum::<f64>();
-        let p_exact: Vec<f64> = x.iter().map(|x| self.pressure(x, t)).collect();
-        let (p_mean, e_mean) = (p.iter().sum::<f64>() / n, p_exact.iter().sum::<f64>() / n);
-        let p_scale = p_exact.iter().map(|p| p.abs()).fold(0.0, f64::max);
-        let l1_p = p.iter().zip(&p_exact).map(|(p, e)| ((p - p_mean) - (e - e_mean)).abs()).sum::<f64>() / n / p_scale;
+        let [l1, l1_p] = super::exact::l1_errors(fluid, |x| self.velocity(x, t), |x| self.pressure(x, t))?;
         Ok([self.u * (self.decay_rate() * t).exp(), l1, l1_p])
     }
 }
@@ -239,16 +232,7 @@ impl Case<2> for TaylorGreen2d {
 
 /// The least-squares slope of ln(max|v|) against t: the fitted decay rate.
 pub fn fitted_decay_rate(history: &History) -> f64 {
-    let points: Vec<(f64, f64)> =
-        history.times().into_iter().zip(history.column("max_velocity")).map(|(t, v)| (t, v.ln())).collect();
-    let n = points.len() as f64;
-    let (st, sy) = points.iter().fold((0.0, 0.0), |(st, sy), (t, y)| (st + t, sy + y));
-    let (mt, my) = (st / n, sy / n);
-    let (cov, var) = points.iter().fold((0.0, 0.0), |(c, v), (t, y)| {
-        let dt = t - mt;
-        (c + dt * (y - my), v + dt * dt)
-    });
-    cov / var
+    super::exact::log_slope(history, "max_velocity")
 }
 
 #[cfg(test)]

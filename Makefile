@@ -14,8 +14,9 @@ demo: setup
 	cargo run --release -- run tgv2d --scheme edac --nx 50 --re 100 --tf 2 --out out/tgv2d
 
 # Release mode: the physics tests run real simulations at small resolution. Benchmarks are
-# built (so they keep compiling) but not run; run them with `cargo bench`.
+# built (so they keep compiling) but not run; run them with `cargo bench`. The schemes crate
+# has no unit tests, and a test build of it would compile every scheme a second time.
 test: setup
-	cargo test --workspace --release --lib --bins --tests
+	cargo test --workspace --exclude schemes --release --lib --bins --tests
 	cargo test --workspace --release --doc
 	cargo build --workspace --release --benches

@@ -168,6 +168,10 @@ pub struct RunArgs {
     /// Number of snapshots and diagnostics rows over the run.
     #[arg(long, default_value_t = 20)]
     pub outputs: u64,
+    /// Diagnostics rows per snapshot (rows between snapshots, for histories finer than the
+    /// snapshots: 3D snapshots are large).
+    #[arg(long, default_value_t = 1)]
+    pub rows_per_output: u64,
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,

@@ -4,7 +4,6 @@
 
 use clap::{Arg, ArgMatches, Args, Command, FromArgMatches};
 use schemes::{SchemeName, Turbulence, TurbulenceModel, WallCondition};
-use sph_runtime::with_kernel;
 
 use crate::case::{Case, Values};
 use crate::cases::{self, CaseEntry};
@@ -65,7 +64,8 @@ pub fn command(case: &CaseEntry) -> Command {
         .about(case.about)
         .after_help("`sph cases` lists the cases.")
         .mut_arg("scheme", |a| a.default_value(case.default_scheme).required(false))
-        .mut_arg("tf", |a| a.default_value(case.default_tf).required(false));
+        .mut_arg("tf", |a| a.default_value(case.default_tf).required(false))
+        .mut_arg("rows_per_output", |a| a.default_value(case.default_rows_per_output));
     for parameter in case.parameters {
         let mut arg = Arg::new(parameter.name)
             .long(parameter.name)
@@ -127,6 +127,7 @@ fn launch_of(args: &RunArgs) -> Result<Launch, String> {
     settings.kernel = kernel;
     settings.integrator = integrator;
     settings.outputs = args.outputs;
+    settings.rows_per_output = args.rows_per_output;
     settings.out = args.out.clone();
     settings.restart = args.restart.clone();
     settings.max_steps = args.max_steps;
@@ -169,7 +170,10 @@ fn turbulence(args: &RunArgs) -> Result<Option<Turbulence>, String> {
 
 /// Runs `case` with the scheme and model of `launch`: what every entry of
 /// [`cases::ALL`] calls.
-pub fn launch<const D: usize, C: Case<D>>(case: &C, launch: &Launch) -> Result<Outcome, String> {
+pub fn launch<const D: usize, C: Case<D>>(case: &C, launch: &Launch) -> Result<Outcome, String>
+where
+    schemes::Dim<D>: schemes::Compiled<D>,
+{
     let fluid = case.fluid();
     if launch.wall_given && fluid.solids.is_empty() {
         return Err(format!("--wall: the case `{}` has no walls", case.name()));
@@ -190,7 +194,7 @@ pub fn launch<const D: usize, C: Case<D>>(case: &C, launch: &Launch) -> Result<O
     let parameters = driver::fluid_parameters(&fluid, case.time_step(), &settings);
     schemes::check(launch.scheme, &parameters, launch.turbulence.as_ref())?;
     let (scheme, turbulence, kernel) = (launch.scheme, launch.turbulence.as_ref(), settings.kernel);
-    driver::run(case, &settings, |p| with_kernel!(kernel, |k| schemes::build::<D, _>(scheme, p, k, turbulence)))
+    driver::run(case, &settings, |p| schemes::build_named::<D>(scheme, p, kernel, turbulence))
 }
 
 /// Runs a parsed request (on the global thread pool).

@@ -16,6 +16,7 @@ const QUICK: &[(&str, &str)] = &[
     ("cavity", "--nx 10"),
     ("dam-break", "--nx 8"),
     ("driven-box", "--nx 20"),
+    ("tgv3d", "--nx 8"),
     ("beltrami", "--nx 8"),
 ];
 

@@ -79,6 +79,14 @@ fn bad_arguments_are_one_line_errors() {
             "sph run tgv2d --kernel spline",
             "kernel: unknown kernel `spline`; the kernels are: cubic, quintic, wendland-c2, wendland-c4, wendland-c6, gaussian",
         ),
+        (
+            "sph run tgv2d --outputs 18446744073709551615",
+            "--outputs 18446744073709551615 with --rows-per-output 1: more than 10000000 diagnostics rows",
+        ),
+        (
+            "sph run tgv2d --rows-per-output 0",
+            "--rows-per-output 0: every snapshot has its diagnostics row, so at least 1",
+        ),
         ("sph run tgv2d --skin -0.1", "--skin -0.1: the neighbour skin is a fraction of h in [0, 1]"),
         (
             "sph run tgv2d --integrator leapfrog",
@@ -86,8 +94,8 @@ fn bad_arguments_are_one_line_errors() {
         ),
     ];
     let names: Vec<&str> = sph::cases::ALL.iter().map(|c| c.name).collect();
-    let unknown = format!("unknown case `tgv3d`: the cases are {}", names.join(", "));
-    assert_eq!(simulate("sph run tgv3d").unwrap_err(), unknown);
+    let unknown = format!("unknown case `tgv4d`: the cases are {}", names.join(", "));
+    assert_eq!(simulate("sph run tgv4d").unwrap_err(), unknown);
     for (line, message) in cases {
         let err = simulate(line).unwrap_err();
         assert_eq!(err, message, "{line}");

@@ -1,5 +1,5 @@
 //! The 3D cases from the command line and through the library: the Beltrami flow against its
-//! exact decay, and its initial particle field.
+//! exact decay and its initial particle field, and the 3D Taylor–Green vortex against the DNS.
 
 use sph::case::Case;
 use sph::cases::beltrami::Beltrami;
@@ -28,4 +28,24 @@ fn the_beltrami_flow_decays_as_the_exact_solution() {
     let s = simulate_line("sph run beltrami --nx 16 --tf 0.2 --quiet").unwrap();
     assert!(s["decay_rate_error"] < 0.08, "decay rate {} against {}", s["decay_rate"], s["decay_rate_exact"]);
     assert!(s["l1_velocity_error"] < 0.06, "L1 {}", s["l1_velocity_error"]);
+}
+
+#[test]
+fn the_3d_taylor_green_vortex_follows_the_dns_energy_at_first() {
+    // 24³, Re = 1600, to t = 1 with edac (the laminar stretching, long before the
+    // breakdown; t = 1 keeps the test to seconds): E_k against the 512³ DNS, rms over the
+    // rows, relative to E_k(0) = 1/8. Measured 0.36 % (0.30 % to t = 2): E_k oscillates by
+    // ±0.3 % about the DNS's as the initial pressure field settles.
+    let s = simulate_line("sph run tgv3d --nx 24 --tf 1 --outputs 1 --rows-per-output 5 --quiet").unwrap();
+    assert!(s["energy_rms_error"] < 0.01, "{}", s["energy_rms_error"]);
+}
+
+#[test]
+fn a_run_larger_than_the_memory_is_refused_before_it_allocates() {
+    // 10¹⁵ particles: refused from the domain's volume before the case builds one.
+    let err = simulate_line("sph run tgv3d --nx 100000 --quiet").unwrap_err();
+    assert!(err.starts_with("`tgv3d` needs about 80000000.000 GB (1.000e15 particles at 80 bytes each)"), "{err}");
+    // A small run fits, and its summary gives what a particle costs in 3D.
+    let s = simulate_line("sph run tgv3d --nx 8 --max-steps 1 --quiet").unwrap();
+    assert!(s.bytes_per_particle > 1000.0 && s.bytes_per_particle < 4000.0, "{}", s.bytes_per_particle);
 }

@@ -4,6 +4,7 @@
 //! scheme's rustdoc lists its groups and integrated variables.
 #![deny(missing_docs)]
 
+mod compiled;
 pub mod delta_plus;
 pub mod edac;
 mod model;
@@ -14,6 +15,7 @@ pub mod tvf;
 pub mod walls;
 pub mod wcsph;
 
+pub use compiled::{Compiled, Dim, build_named};
 pub use model::{Laminar, Model};
 pub use name::SchemeName;
 pub use parameters::{FluidParameters, WallCondition};

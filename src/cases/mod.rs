@@ -12,6 +12,7 @@ pub mod hydrostatic_tank;
 pub mod poiseuille;
 mod reference;
 pub mod tgv2d;
+pub mod tgv3d;
 
 use crate::case::{Parameter, Rule, Values};
 use crate::driver::Outcome;
@@ -32,6 +33,8 @@ pub struct CaseEntry {
     pub default_scheme: &'static str,
     /// The final time it runs to unless told otherwise.
     pub default_tf: &'static str,
+    /// The diagnostics rows per snapshot unless told otherwise.
+    pub default_rows_per_output: &'static str,
     /// Builds the case from the values of its parameters and runs it.
     pub launch: fn(&Values, &Launch) -> Result<Outcome, String>,
 }
@@ -45,6 +48,7 @@ pub const ALL: &[CaseEntry] = &[
         parameters: &tgv2d::PARAMETERS,
         default_scheme: "edac",
         default_tf: "2",
+        default_rows_per_output: "1",
         launch: |values, launch| crate::run::launch(&tgv2d::TaylorGreen2d::from_values(values)?, launch),
     },
     CaseEntry {
@@ -54,6 +58,7 @@ pub const ALL: &[CaseEntry] = &[
         parameters: &poiseuille::PARAMETERS,
         default_scheme: "edac",
         default_tf: "2",
+        default_rows_per_output: "1",
         launch: |values, launch| crate::run::launch(&poiseuille::Poiseuille::from_values(values)?, launch),
     },
     CaseEntry {
@@ -63,6 +68,7 @@ pub const ALL: &[CaseEntry] = &[
         parameters: &hydrostatic_tank::PARAMETERS,
         default_scheme: "wcsph",
         default_tf: "5",
+        default_rows_per_output: "1",
         launch: |values, launch| crate::run::launch(&hydrostatic_tank::HydrostaticTank::from_values(values)?, launch),
     },
     CaseEntry {
@@ -72,6 +78,7 @@ pub const ALL: &[CaseEntry] = &[
         parameters: &cavity::PARAMETERS,
         default_scheme: "edac",
         default_tf: "10",
+        default_rows_per_output: "1",
         launch: |values, launch| crate::run::launch(&cavity::Cavity::from_values(values)?, launch),
     },
     CaseEntry {
@@ -81,6 +88,7 @@ pub const ALL: &[CaseEntry] = &[
         parameters: &dam_break::PARAMETERS,
         default_scheme: "wcsph",
         default_tf: "2.2",
+        default_rows_per_output: "1",
         launch: |values, launch| crate::run::launch(&dam_break::DamBreak::from_values(values)?, launch),
     },
     CaseEntry {
@@ -90,7 +98,18 @@ pub const ALL: &[CaseEntry] = &[
         parameters: &driven_box::PARAMETERS,
         default_scheme: "edac",
         default_tf: "10",
+        default_rows_per_output: "1",
         launch: |values, launch| crate::run::launch(&driven_box::DrivenBox::from_values(values)?, launch),
+    },
+    CaseEntry {
+        name: "tgv3d",
+        about: "3D Taylor-Green vortex, periodic, Re 1600: energy and dissipation against the 512³ DNS of Dairay et al.",
+        dimension: 3,
+        parameters: &tgv3d::PARAMETERS,
+        default_scheme: "edac",
+        default_tf: "20",
+        default_rows_per_output: "10",
+        launch: |values, launch| crate::run::launch(&tgv3d::TaylorGreen3d::from_values(values)?, launch),
     },
     CaseEntry {
         name: "beltrami",
@@ -99,6 +118,7 @@ pub const ALL: &[CaseEntry] = &[
         parameters: &beltrami::PARAMETERS,
         default_scheme: "edac",
         default_tf: "1",
+        default_rows_per_output: "1",
         launch: |values, launch| crate::run::launch(&beltrami::Beltrami::from_values(values)?, launch),
     },
 ];

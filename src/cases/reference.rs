@@ -61,6 +61,19 @@ pub fn dam_break_front() -> Vec<(&'static str, Vec<(f64, f64)>)> {
     ]
 }
 
+/// Incompact3d's 512³ DNS of the 3D Taylor-Green vortex at Re = 1600 (Dairay et al. 2017):
+/// rows (t, E_k, −dE_k/dt, ε), t = 0 to 20 by 0.02.
+pub fn tgv3d_dns() -> Vec<[f64; 4]> {
+    include_str!("../../assets/reference/tgv3d_re1600_dns.txt")
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .filter_map(|l| {
+            let cells: Vec<f64> = l.split_whitespace().filter_map(|c| c.parse().ok()).collect();
+            (cells.len() == 4).then(|| [cells[0], cells[1], cells[2], cells[3]])
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -84,5 +97,14 @@ mod tests {
         assert_eq!(data[0].1[0], (0.849, 1.245));
         assert_eq!(data[2].1[0], (0.0, 1.0));
         assert!(data.iter().all(|(_, rows)| rows.len() > 5));
+    }
+
+    #[test]
+    fn the_tgv3d_dns_is_read() {
+        let rows = tgv3d_dns();
+        assert_eq!(rows.len(), 1001);
+        assert_eq!(rows[0], [0.0, 0.125, 0.46875e-3, 0.46875e-3]);
+        let peak = rows.iter().map(|r| r[2]).fold(0.0, f64::max);
+        assert!((peak - 0.01286).abs() < 5e-5, "{peak}");
     }
 }

@@ -20,6 +20,7 @@
 //! ```
 
 pub mod domain;
+pub mod memory;
 mod output;
 mod progress;
 mod summary;
@@ -43,6 +44,9 @@ use crate::case::{Case, Finished, Fluid, History};
 use output::Output;
 use progress::Progress;
 
+/// The most diagnostics rows a run writes (each row is a line of `diagnostics.csv`).
+pub const MAX_ROWS: u64 = 10_000_000;
+
 /// How to run a case: everything but the case and the scheme.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Settings {
@@ -54,6 +58,8 @@ pub struct Settings {
     pub tf: f64,
     /// Snapshots and diagnostics rows over the run (besides the one at t = 0).
     pub outputs: u64,
+    /// Diagnostics rows per snapshot: `rows_per_output` − 1 rows between two snapshots.
+    pub rows_per_output: u64,
     /// Where the files go; `None` writes nothing (the summary and history are returned).
     pub out: Option<PathBuf>,
     /// A snapshot of an earlier run to continue from.
@@ -73,6 +79,11 @@ pub struct Settings {
 }
 
 impl Settings {
+    /// The diagnostics rows over the run, `None` past [`MAX_ROWS`].
+    pub fn rows(&self) -> Option<u64> {
+        self.outputs.checked_mul(self.rows_per_output).filter(|&rows| rows <= MAX_ROWS)
+    }
+
     /// The defaults to time `tf`: quintic spline, PEC, 20 outputs, a skin of 0.2 h, no files.
     pub fn new(tf: f64) -> Self {
         Settings {
@@ -80,6 +91,7 @@ impl Settings {
             integrator: IntegratorKind::Pec,
             tf,
             outputs: 20,
+            rows_per_output: 1,
             out: None,
             restart: None,
             max_steps: None,
@@ -98,6 +110,15 @@ impl Settings {
         }
         if self.outputs == 0 {
             return Err("--outputs 0: at least one output is needed".into());
+        }
+        if self.rows_per_output == 0 {
+            return Err("--rows-per-output 0: every snapshot has its diagnostics row, so at least 1".into());
+        }
+        if self.rows().is_none() {
+            return Err(format!(
+                "--outputs {} with --rows-per-output {}: more than {MAX_ROWS} diagnostics rows",
+                self.outputs, self.rows_per_output
+            ));
         }
         if !(self.skin >= 0.0 && self.skin <= 1.0) {
             return Err(format!("--skin {}: the neighbour skin is a fraction of h in [0, 1]", self.skin));
@@ -195,6 +216,7 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
             (particles, info, history)
         }
         None => {
+            memory::before_particles(&domain, fluid.dx).check(memory::available(), &format!("`{}`", case.name()))?;
             let mut particles = case.particles().map_err(err)?;
             // The domain travels with the snapshots, for the analysis commands.
             for set in particles.sets_mut() {
@@ -204,6 +226,9 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
         }
     };
     scheme.add_properties(&mut particles).map_err(err)?;
+    let memory =
+        memory::of_run(&particles, settings.kernel.radius_scale() * fluid.h, settings.skin * fluid.h, fluid.dx);
+    memory.check(memory::available(), &format!("`{}` with {}", case.name(), scheme.name))?;
     let mut system = System::new(particles, domain, settings.kernel.radius_scale()).map_err(err)?;
     system.set_neighbour_skin(settings.skin * fluid.h).map_err(err)?;
     let scheme_name = scheme.name.clone();
@@ -229,7 +254,8 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
         ));
     }
     let mut output = Output::new(settings.out.clone(), case.name());
-    let output_times: Vec<f64> = (0..=settings.outputs).map(|k| tf * k as f64 / settings.outputs as f64).collect();
+    // The diagnostics rows; every `rows_per_output`-th is also a snapshot.
+    let rows = settings.rows().expect("validated");
     let eps = 1e-9 * tf;
     let measure = |solver: &Solver<D>, history: &mut History| -> Result<(), String> {
         let row = diagnostics(case, &solver.system, &fluid.set, solver.time()).map_err(err)?;
@@ -248,21 +274,27 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
     let mut stopped_early = false;
     let mut output_time = Duration::ZERO;
     while solver.time() < tf - eps {
-        let next = output_times.iter().copied().find(|&t| t > solver.time() + eps).unwrap_or(tf);
+        let row = next_row(solver.time() + eps, tf, rows);
+        let next = tf * row as f64 / rows as f64;
         if let Err(e) = solver.step(next - solver.time()) {
             let last = output.last_snapshot().map(|f| format!("; the last good snapshot is {f}")).unwrap_or_default();
             return Err(format!("{e}{last}"));
         }
         progress.update(solver.time(), solver.count());
-        let at_output = (solver.time() - next).abs() <= eps;
+        let at_row = (solver.time() - next).abs() <= eps;
+        let at_output = at_row && row.is_multiple_of(settings.rows_per_output);
         let interrupted =
             stop.load(Ordering::SeqCst) || settings.max_steps.is_some_and(|m| solver.count() - first_step >= m);
-        if at_output || interrupted {
+        if at_row || interrupted {
             let writing = Instant::now();
             measure(&solver, &mut history)?;
-            output.write(&solver, &history)?;
+            if at_output || interrupted {
+                output.write(&solver, &history)?;
+                progress.line(&history, solver.count());
+            } else {
+                output.write_history(&history)?;
+            }
             output_time += writing.elapsed();
-            progress.line(&history, solver.count());
         }
         if interrupted {
             stopped_early = true;
@@ -297,6 +329,7 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
         integrator: settings.integrator.to_string(),
         parameters: case.parameters().iter().map(|(name, value)| (name.to_string(), value.clone())).collect(),
         particles: solver.system.particles().sets().iter().map(ParticleSet::len).sum(),
+        bytes_per_particle: memory.bytes_per_particle,
         steps: solver.count(),
         t_final: solver.time(),
         dt: solver.dt(),
@@ -338,6 +371,19 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
 
 /// One row of diagnostics after `t`: the kinetic energy and max |v| of the fluid, the
 /// case's own, and the fluid's eddy viscosity.
+/// The first of the rows at times `tf·k/rows`, k = 0…rows, after `time` (`rows` if none).
+fn next_row(time: f64, tf: f64, rows: u64) -> u64 {
+    let at = |k: u64| tf * k as f64 / rows as f64;
+    let mut k = ((time / tf * rows as f64).floor().max(0.0) as u64).min(rows);
+    while k > 0 && at(k - 1) > time {
+        k -= 1;
+    }
+    while k < rows && at(k) <= time {
+        k += 1;
+    }
+    k
+}
+
 fn diagnostics<const D: usize, C: Case<D> + ?Sized>(
     case: &C,
     system: &System<D>,
@@ -363,4 +409,19 @@ fn ensure_writable(dir: &Path) -> Result<(), String> {
     let probe = dir.join(".sph-write-test");
     fs::write(&probe, b"").map_err(fail)?;
     fs::remove_file(&probe).map_err(fail)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::next_row;
+
+    #[test]
+    fn the_next_row_is_the_first_after_the_time() {
+        let (tf, rows) = (2.0, 8);
+        assert_eq!(next_row(1e-9, tf, rows), 1);
+        assert_eq!(next_row(0.5 + 1e-9, tf, rows), 3);
+        assert_eq!(next_row(0.49, tf, rows), 2);
+        assert_eq!(next_row(2.0, tf, rows), rows);
+        assert_eq!(next_row(5.0, tf, rows), rows);
+    }
 }

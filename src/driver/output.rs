@@ -49,4 +49,12 @@ impl Output {
         self.last = Some(file.display().to_string());
         Ok(())
     }
+
+    /// `diagnostics.csv` alone: a row between snapshots.
+    pub fn write_history(&self, history: &History) -> Result<(), String> {
+        match &self.dir {
+            Some(dir) => history.write(&dir.join("diagnostics.csv")),
+            None => Ok(()),
+        }
+    }
 }

@@ -24,6 +24,9 @@ pub struct Summary {
     pub parameters: Vec<(String, Value)>,
     /// Particles of every set.
     pub particles: usize,
+    /// The memory a particle costs, estimated (columns and neighbour lists, see
+    /// [`memory`](super::memory)).
+    pub bytes_per_particle: f64,
     /// Steps since t = 0 (a restart counts those before it).
     pub steps: u64,
     /// The time reached.
@@ -120,6 +123,7 @@ impl serde::Serialize for Summary {
             map.serialize_entry(name, value)?;
         }
         map.serialize_entry("particles", &self.particles)?;
+        map.serialize_entry("bytes_per_particle", &self.bytes_per_particle.round())?;
         map.serialize_entry("steps", &self.steps)?;
         map.serialize_entry("t_final", &self.t_final)?;
         map.serialize_entry("dt", &self.dt)?;

@@ -7,15 +7,20 @@
 //! exact for linear fields also where the support is cut. Other sets (walls, bodies) may be
 //! sources with their own velocity: the prescribed one of a no-slip wall.
 
+use rayon::prelude::*;
+
 use crate::error::Result;
 use crate::kernel::Kernel;
 use crate::nnps::{Domain, NeighbourSearch};
 use crate::particles::{Particles, names};
-use crate::types::Tensor;
+use crate::types::{Tensor, Vector};
 
 /// G_kl = ∂v_k/∂x_l at every particle of `particles`' set `of`, with every set as a source.
 /// A particle whose correction matrix is singular (too few neighbours) gets the plain SPH
-/// gradient.
+/// gradient. Parallel over the particles, each summing its own neighbours in the lists'
+/// order (the same result on any number of threads), in two passes over them (the
+/// correction, then the gradient) that store nothing per pair, so a 64³ set needs no more
+/// than its lists.
 pub fn velocity_gradient<const D: usize, K: Kernel<D>>(
     kernel: &K,
     domain: &Domain<D>,
@@ -27,33 +32,45 @@ pub fn velocity_gradient<const D: usize, K: Kernel<D>>(
     search.rebuild_in_place(particles)?;
     let set = &particles.sets()[dst];
     let (x, v, h) = (set.vector(names::POSITION)?, set.vector(names::VELOCITY)?, set.scalar(names::SMOOTHING_LENGTH)?);
-    let mut moment = vec![Tensor::<D>::zeros(); set.len()];
-    let mut sums = vec![Vec::new(); set.len()];
+    let mut sources = Vec::new();
     for (src, source) in particles.sets().iter().enumerate() {
         let list = search.neighbour_list(particles, dst, src);
         let (xs, vs, hs) =
             (source.vector(names::POSITION)?, source.vector(names::VELOCITY)?, source.scalar(names::SMOOTHING_LENGTH)?);
         let (m, rho) = (source.scalar(names::MASS)?, source.scalar(names::DENSITY)?);
-        for i in 0..set.len() {
+        sources.push((list, xs, vs, hs, m, rho));
+    }
+    // Every pair of the particle i, in the lists' order: the source's index, j, x_ij, ∇W
+    // and 𝒱_j.
+    let pairs = |i: usize, visit: &mut dyn FnMut(usize, usize, Vector<D>, Vector<D>, f64)| {
+        for (s, (list, xs, _, hs, m, rho)) in sources.iter().enumerate() {
             for &j in list.neighbours(i) {
                 let j = j as usize;
                 let xij = domain.min_image(x[i] - xs[j]);
-                let r = xij.norm();
-                let dw = kernel.gradient(&xij, r, 0.5 * (h[i] + hs[j]));
-                let volume = m[j] / rho[j];
-                moment[i] -= dw * xij.transpose() * volume;
-                sums[i].push((vs[j] - v[i], dw, volume));
+                let dw = kernel.gradient(&xij, xij.norm(), 0.5 * (h[i] + hs[j]));
+                visit(s, j, xij, dw, m[j] / rho[j]);
             }
         }
-    }
-    Ok(sums
-        .iter()
-        .zip(&moment)
-        .map(|(terms, m)| {
-            let correction = m.try_inverse().filter(|l| l.norm() * m.norm() < 1e10).unwrap_or_else(Tensor::identity);
-            terms.iter().fold(Tensor::zeros(), |g, (dv, dw, volume)| g + dv * (correction * dw).transpose() * *volume)
+    };
+    Ok((0..set.len())
+        .into_par_iter()
+        .map(|i| {
+            let mut moment = Tensor::<D>::zeros();
+            pairs(i, &mut |_, _, xij, dw, volume| moment -= dw * xij.transpose() * volume);
+            let correction =
+                moment.try_inverse().filter(|l| l.norm() * moment.norm() < 1e10).unwrap_or_else(Tensor::identity);
+            let mut gradient = Tensor::<D>::zeros();
+            pairs(i, &mut |s, j, _, dw, volume| {
+                gradient += (sources[s].2[j] - v[i]) * (correction * dw).transpose() * volume;
+            });
+            gradient
         })
         .collect())
+}
+
+/// |ω|² of a gradient, ½ ‖G − Gᵀ‖² (in 2D ω_z², in 3D |∇×v|²).
+pub fn vorticity_squared<const D: usize>(gradient: &Tensor<D>) -> f64 {
+    0.5 * (gradient - gradient.transpose()).norm_squared()
 }
 
 /// ω_z = ∂v_y/∂x − ∂v_x/∂y of a gradient (2D, or the z component in 3D).
@@ -89,6 +106,7 @@ mod tests {
             let exact = Tensor::<2>::new(0.0, 2.0, 1.0, 0.0);
             assert!((g - exact).norm() < 1e-10, "{g}");
             assert!((vorticity_z(g) + 1.0).abs() < 1e-10);
+            assert!((vorticity_squared(g) - 1.0).abs() < 1e-10);
         }
     }
 }

@@ -18,6 +18,7 @@ const QUICK: &[(&str, &str)] = &[
     ("driven-box", "--nx 20"),
     ("tgv3d", "--nx 8"),
     ("beltrami", "--nx 8"),
+    ("isotropic3d", "--nx 8"),
 ];
 
 fn quick(case: &str) -> &'static str {

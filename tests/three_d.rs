@@ -49,3 +49,48 @@ fn a_run_larger_than_the_memory_is_refused_before_it_allocates() {
     let s = simulate_line("sph run tgv3d --nx 8 --max-steps 1 --quiet").unwrap();
     assert!(s.bytes_per_particle > 1000.0 && s.bytes_per_particle < 4000.0, "{}", s.bytes_per_particle);
 }
+
+#[test]
+fn the_initial_isotropic_field_has_the_measured_spectrum_and_no_divergence() {
+    use sph::cases::isotropic3d::Isotropic3d;
+    let case = Isotropic3d::new(16, 1).unwrap();
+    let particles = case.particles().unwrap();
+    let fluid = particles.get("fluid").unwrap();
+    let (v, m) = (fluid.vector("v").unwrap(), fluid.scalar("m").unwrap());
+    // E_k is the sum of the prescribed shells 1..=7 (the lattice is the FFT's grid: exact).
+    let energy = v.iter().zip(m).map(|(v, m)| 0.5 * m * v.norm_squared()).sum::<f64>() / m.iter().sum::<f64>();
+    let prescribed: f64 = (1..=7).map(|k| case.initial_shell_energy(k)).sum();
+    assert!((energy / prescribed - 1.0).abs() < 1e-12, "{energy} against {prescribed}");
+    // The spectrum of the particles' velocities on their own lattice is the prescribed one
+    // shell by shell.
+    let grid = sph_runtime::analysis::Grid::<3>::cube(16, 0.5 * case.dx(), 2.0 * std::f64::consts::PI, true).unwrap();
+    let mut field = sph_runtime::analysis::VectorField::zeros(grid);
+    for (x, v) in fluid.vector("x").unwrap().iter().zip(v) {
+        let index = [0, 1, 2].map(|a| ((x[a] - 0.5 * case.dx()) / case.dx()).round() as usize);
+        let node = grid.linear(index);
+        for a in 0..3 {
+            field.components[a][node] = v[a];
+        }
+    }
+    let spectrum = sph_runtime::analysis::energy_spectrum(&field).unwrap();
+    for k in 1..=7 {
+        let e = case.initial_shell_energy(k);
+        assert!((spectrum.energy[k] / e - 1.0).abs() < 1e-11, "shell {k}: {} against {e}", spectrum.energy[k]);
+    }
+    // Divergence-free to the SPH gradient's error, as the Beltrami field.
+    let gradients = velocity_gradient(&QuinticSpline, &case.domain().unwrap(), &particles, "fluid").unwrap();
+    let n = gradients.len() as f64;
+    let divergence = gradients.iter().map(|g| g.trace().abs()).sum::<f64>() / n;
+    let size = gradients.iter().map(|g| g.norm()).sum::<f64>() / n;
+    assert!(divergence < 0.05 * size, "mean |∇·u| {divergence} against mean |∇u| {size}");
+}
+
+#[test]
+fn isotropic_turbulence_starts_at_the_measured_energy_and_decays() {
+    // 16³ for 40 steps with edac: E_k at t = 0 is the measured energy of shells 1 to 7, and
+    // it falls.
+    let s = simulate_line("sph run isotropic3d --nx 16 --max-steps 40 --outputs 2 --quiet").unwrap();
+    assert!((s["energy_ratio_station1"] - 1.0).abs() < 1e-12, "{}", s["energy_ratio_station1"]);
+    // The whole box's kinetic energy: 737.145 at t = 0.
+    assert!(s["kinetic_energy"] < 0.99 * 737.145, "{}", s["kinetic_energy"]);
+}

@@ -117,6 +117,12 @@ pub trait Case<const D: usize> {
         Vec::new()
     }
 
+    /// Times at which the case wants a diagnostics row besides the regular ones (the
+    /// stations of an experiment); the run steps to each exactly.
+    fn times(&self) -> Vec<f64> {
+        Vec::new()
+    }
+
     /// The names of the case's own diagnostics columns, written at every output beside the
     /// time, the kinetic energy, max |v| and the eddy viscosity that every run writes.
     fn columns(&self) -> Vec<&'static str> {

@@ -9,6 +9,7 @@ pub mod dam_break;
 pub mod driven_box;
 mod exact;
 pub mod hydrostatic_tank;
+pub mod isotropic3d;
 pub mod poiseuille;
 mod reference;
 pub mod tgv2d;
@@ -120,6 +121,16 @@ pub const ALL: &[CaseEntry] = &[
         default_tf: "1",
         default_rows_per_output: "1",
         launch: |values, launch| crate::run::launch(&beltrami::Beltrami::from_values(values)?, launch),
+    },
+    CaseEntry {
+        name: "isotropic3d",
+        about: "3D decaying isotropic turbulence from Comte-Bellot & Corrsin's first station: spectra and energy at the next two",
+        dimension: 3,
+        parameters: &isotropic3d::PARAMETERS,
+        default_scheme: "edac",
+        default_tf: "0.655",
+        default_rows_per_output: "1",
+        launch: |values, launch| crate::run::launch(&isotropic3d::Isotropic3d::from_values(values)?, launch),
     },
 ];
 

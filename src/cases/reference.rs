@@ -74,6 +74,21 @@ pub fn tgv3d_dns() -> Vec<[f64; 4]> {
         .collect()
 }
 
+/// Comte-Bellot & Corrsin (1971)'s energy spectra (`assets/reference/cbc_spectrum.dat`):
+/// rows of k [1/cm] and E(k) [cm³/s²] at the three stations tU0/M = 42, 98 and 171; a zero is
+/// below the measured range.
+pub fn comte_bellot_corrsin() -> Vec<[f64; 4]> {
+    include_str!("../../assets/reference/cbc_spectrum.dat")
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.starts_with('#') && !l.is_empty())
+        .map(|l| {
+            let cells: Vec<f64> = l.split_whitespace().map(|c| c.parse().expect("a number")).collect();
+            [cells[0], cells[1], cells[2], cells[3]]
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -256,6 +256,8 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
     let mut output = Output::new(settings.out.clone(), case.name());
     // The diagnostics rows; every `rows_per_output`-th is also a snapshot.
     let rows = settings.rows().expect("validated");
+    let mut stations: Vec<f64> = case.times().into_iter().filter(|t| t.is_finite() && *t > 0.0 && *t < tf).collect();
+    stations.sort_by(f64::total_cmp);
     let eps = 1e-9 * tf;
     let measure = |solver: &Solver<D>, history: &mut History| -> Result<(), String> {
         let row = diagnostics(case, &solver.system, &fluid.set, solver.time()).map_err(err)?;
@@ -275,14 +277,17 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
     let mut output_time = Duration::ZERO;
     while solver.time() < tf - eps {
         let row = next_row(solver.time() + eps, tf, rows);
-        let next = tf * row as f64 / rows as f64;
+        let regular = tf * row as f64 / rows as f64;
+        // A time of the case's own before the next regular row: a row there, no snapshot.
+        let station = stations.iter().copied().find(|&s| s > solver.time() + eps && s < regular - eps);
+        let next = station.unwrap_or(regular);
         if let Err(e) = solver.step(next - solver.time()) {
             let last = output.last_snapshot().map(|f| format!("; the last good snapshot is {f}")).unwrap_or_default();
             return Err(format!("{e}{last}"));
         }
         progress.update(solver.time(), solver.count());
         let at_row = (solver.time() - next).abs() <= eps;
-        let at_output = at_row && row.is_multiple_of(settings.rows_per_output);
+        let at_output = at_row && station.is_none() && row.is_multiple_of(settings.rows_per_output);
         let interrupted =
             stop.load(Ordering::SeqCst) || settings.max_steps.is_some_and(|m| solver.count() - first_step >= m);
         if at_row || interrupted {

@@ -82,6 +82,24 @@ impl<const D: usize> SyntheticField<D> {
     /// Draws the field (see the module docs). Errors for `D` other than 2 or 3, an empty or
     /// negative k range, or a non-positive length or energy.
     pub fn new(spec: SyntheticSpec<D>) -> Result<Self> {
+        if !(spec.kinetic_energy > 0.0 && spec.exponent.is_finite()) {
+            return Err(bad("synthetic field", "the kinetic energy must be positive, the exponent finite".into()));
+        }
+        Self::draw(spec, |m| (m as f64).powf(spec.exponent), Some(spec.kinetic_energy))
+    }
+
+    /// Draws a field whose shell `m` (|k| rounded, in units of 2π/L) carries the energy
+    /// `shell_energy(m)` exactly, for a tabulated spectrum such as a measured one: the modes,
+    /// directions and phases as [`new`](Self::new) draws them, with `spec.exponent` and
+    /// `spec.kinetic_energy` unused. Errors as `new`, and for an energy that is negative or
+    /// not finite.
+    pub fn with_shell_energies(spec: SyntheticSpec<D>, shell_energy: impl Fn(usize) -> f64) -> Result<Self> {
+        Self::draw(spec, shell_energy, None)
+    }
+
+    /// The modes of [`new`](Self::new), shell `m` carrying `shell_energy(m)`, all scaled to
+    /// the mean kinetic energy `normalise` when given.
+    fn draw(spec: SyntheticSpec<D>, shell_energy: impl Fn(usize) -> f64, normalise: Option<f64>) -> Result<Self> {
         let what = "synthetic field";
         if D != 2 && D != 3 {
             return Err(bad(what, format!("only 2D and 3D are supported, not {D}D")));
@@ -89,8 +107,8 @@ impl<const D: usize> SyntheticField<D> {
         if !(spec.k_min >= 1.0 && spec.k_max >= spec.k_min && spec.k_max.is_finite()) {
             return Err(bad(what, format!("need 1 ≤ k_min ≤ k_max < ∞, got [{}, {}]", spec.k_min, spec.k_max)));
         }
-        if !(spec.length > 0.0 && spec.kinetic_energy > 0.0 && spec.exponent.is_finite()) {
-            return Err(bad(what, "the length and the kinetic energy must be positive, the exponent finite".into()));
+        if !(spec.length > 0.0) {
+            return Err(bad(what, format!("the length must be positive, got {}", spec.length)));
         }
         let kmax = spec.k_max.floor() as i64;
         let side = (2 * kmax + 1) as usize;
@@ -121,6 +139,12 @@ impl<const D: usize> SyntheticField<D> {
         for w in &wavevectors {
             pairs_in_shell[w.2] += 1;
         }
+        // Only the shells that hold modes (shell 0 never does: k^p may be infinite there).
+        let energies: Vec<f64> =
+            (0..shells).map(|m| if pairs_in_shell[m] > 0 { shell_energy(m) } else { 0.0 }).collect();
+        if let Some((m, e)) = energies.iter().enumerate().find(|(_, e)| !(e.is_finite() && **e >= 0.0)) {
+            return Err(bad(what, format!("the energy of shell {m} is {e}: it must be finite and not negative")));
+        }
         let mut rng = Pcg64::seed_from_u64(spec.seed);
         let mut total = 0.0;
         let mut modes = Vec::with_capacity(wavevectors.len());
@@ -129,15 +153,17 @@ impl<const D: usize> SyntheticField<D> {
             let unit = random_transverse(&mut rng, &kv);
             // Shell energy E(m) = m^p over N_m = 2 · pairs modes: ½|û|² = E / N_m, and the
             // pair ±k carries |û|² = E(m) / pairs.
-            let pair_energy = (m as f64).powf(spec.exponent) / pairs_in_shell[m] as f64;
+            let pair_energy = energies[m] / pairs_in_shell[m] as f64;
             total += pair_energy;
             let modulus = pair_energy.sqrt();
             modes.push(Mode { k, amp: unit.map(|c| c * modulus) });
         }
-        let scale = (spec.kinetic_energy / total).sqrt();
-        for m in &mut modes {
-            for c in &mut m.amp {
-                *c *= scale;
+        if let Some(kinetic_energy) = normalise {
+            let scale = (kinetic_energy / total).sqrt();
+            for m in &mut modes {
+                for c in &mut m.amp {
+                    *c *= scale;
+                }
             }
         }
         Ok(SyntheticField { spec, k_int_max: kmax, modes })
@@ -384,6 +410,19 @@ mod tests {
         for m in 0..exact.len().min(s2.energy.len()) {
             assert!((s2.energy[m] - exact[m]).abs() < 1e-14, "shell {m}");
         }
+    }
+
+    #[test]
+    fn a_tabulated_spectrum_is_drawn_shell_by_shell() {
+        let mut spec = SyntheticSpec::<3>::inertial(5, 8.0);
+        spec.length = 2.0 * std::f64::consts::PI;
+        let table = |m: usize| 0.1 * (m as f64).powi(2) * (-(m as f64) / 2.0).exp();
+        let f = SyntheticField::with_shell_energies(spec, table).unwrap();
+        let exact = f.exact_spectrum();
+        for (m, e) in exact.iter().enumerate().take(9).skip(1) {
+            assert!((e - table(m)).abs() < 1e-15, "shell {m}: {e} against {}", table(m));
+        }
+        assert!(SyntheticField::with_shell_energies(spec, |m| if m == 3 { -1.0 } else { 1.0 }).is_err());
     }
 
     #[test]

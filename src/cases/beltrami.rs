@@ -20,7 +20,7 @@ use sph_runtime::dsl::System;
 use sph_runtime::nnps::Domain;
 use sph_runtime::{Particles, Result, Vector};
 
-use super::build::{fluid_set, lattice};
+use super::build::exact_fluid;
 use super::exact::{l1_errors, log_slope};
 use crate::case::{Case, Finished, Fluid, Parameter, Rule, Value, Values};
 use crate::plot::{self, Chart, Mark, Series};
@@ -133,14 +133,7 @@ impl Case<3> for Beltrami {
     }
 
     fn particles(&self) -> Result<Particles<3>> {
-        let dx = self.dx();
-        let x = lattice(Vector::zeros(), [self.nx; 3], dx);
-        let v = x.iter().map(|x| self.velocity(x, 0.0)).collect();
-        let p: Vec<f64> = x.iter().map(|x| self.pressure(x, 0.0)).collect();
-        let rho = p.iter().map(|p| 1.0 + p / (self.c0 * self.c0)).collect();
-        let mut particles = Particles::new();
-        particles.add(fluid_set(x, v, dx.powi(3), self.h(), rho, p)?)?;
-        Ok(particles)
+        exact_fluid(self.nx, self.dx(), self.h(), self.c0, |x| self.velocity(x, 0.0), |x| self.pressure(x, 0.0))
     }
 
     fn time_step(&self) -> f64 {

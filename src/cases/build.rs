@@ -53,6 +53,26 @@ pub fn fluid_set<const D: usize>(
 /// A solid set `name` at `x` moving with `v` (the wall's prescribed velocity; zero
 /// acceleration), each particle of the fluid's reference density `rho0`, mass ρ0 Δx^D
 /// (Adami et al.'s and TrixiParticles' choice) and smoothing length `h`, pressure 0 until the
+/// The periodic lattice of `n^D` cell centres of spacing `dx` filled with the velocity and
+/// pressure of an exact solution at t = 0, ρ = ρ0 + p/c0² (ρ0 = 1): the particles of the
+/// periodic benchmarks in 3D.
+pub fn exact_fluid<const D: usize>(
+    n: usize,
+    dx: f64,
+    h: f64,
+    c0: f64,
+    velocity: impl Fn(&Vector<D>) -> Vector<D>,
+    pressure: impl Fn(&Vector<D>) -> f64,
+) -> Result<sph_runtime::Particles<D>> {
+    let x = lattice(Vector::zeros(), [n; D], dx);
+    let v = x.iter().map(&velocity).collect();
+    let p: Vec<f64> = x.iter().map(&pressure).collect();
+    let rho = p.iter().map(|p| 1.0 + p / (c0 * c0)).collect();
+    let mut particles = sph_runtime::Particles::new();
+    particles.add(fluid_set(x, v, dx.powi(D as i32), h, rho, p)?)?;
+    Ok(particles)
+}
+
 /// scheme extrapolates it, and an `id`.
 pub fn solid_set<const D: usize>(
     name: &str,

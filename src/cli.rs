@@ -25,15 +25,59 @@ pub enum Command {
     Spectrum(SpectrumArgs),
     /// The finite-time Lyapunov exponent between two snapshots of a run.
     Ftle(FtleArgs),
-    /// Every model of a family side by side on a benchmark: plots and tables.
-    Study(StudyArgs),
+    /// Every model of a family side by side on its benchmarks: plots and tables.
+    #[command(subcommand)]
+    Study(Study),
 }
 
-/// `sph study`.
+/// The studies of `sph study`.
+#[derive(Debug, Clone, Subcommand)]
+pub enum Study {
+    /// Every eddy-viscosity model on the chosen schemes, on tgv2d at a turbulent and a laminar
+    /// Reynolds number.
+    EddyViscosity(EddyViscosityArgs),
+    /// The Lagrangian LES family (δ-LES-SPH, Di Mascio's LES-SPH), δ⁺-SPH, EDAC and EDAC with
+    /// every eddy-viscosity model on forced-tgv2d at each Reynolds number and on shear-layer.
+    Les(LesStudyArgs),
+}
+
+/// `sph study les`.
 #[derive(Debug, Clone, Args)]
-pub struct StudyArgs {
-    /// The study: eddy-viscosity.
-    pub study: String,
+pub struct LesStudyArgs {
+    /// Particles per side of every run.
+    #[arg(long, default_value_t = 64)]
+    pub nx: u64,
+    /// The Reynolds numbers of forced-tgv2d, comma-separated.
+    #[arg(long, default_value = "1e4,1e5,1e6")]
+    pub re: String,
+    /// The cases, comma-separated: forced-tgv2d, shear-layer.
+    #[arg(long, default_value = "forced-tgv2d,shear-layer")]
+    pub cases: String,
+    /// The runs, comma-separated: a scheme (`delta-les`) or a scheme and its model
+    /// (`edac+smagorinsky`) (default: delta-les, les-sph, delta-plus, edac, edac with every
+    /// eddy-viscosity model but σ, which is zero in 2D, and edac+delta-les).
+    #[arg(long)]
+    pub entries: Option<String>,
+    /// Final time of every run (default: each case's, 3 for forced-tgv2d and 1 for shear-layer).
+    #[arg(long)]
+    pub tf: Option<f64>,
+    /// Diagnostics rows over each run (the snapshots are four: the spectra and vorticity
+    /// figures use the last).
+    #[arg(long, default_value_t = 60)]
+    pub rows: u64,
+    /// Where the plots, the tables and every run's own directory (`runs/`) go. A run whose
+    /// directory holds the record of the same command is not run again: a stopped study
+    /// continues where it was.
+    #[arg(long, default_value = "out/study-les")]
+    pub out: PathBuf,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+}
+
+/// `sph study eddy-viscosity`.
+#[derive(Debug, Clone, Args)]
+pub struct EddyViscosityArgs {
     /// The schemes, comma-separated.
     #[arg(long, default_value = "edac,tvf")]
     pub schemes: String,
@@ -176,9 +220,14 @@ pub struct RunArgs {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
-    /// Continue from a snapshot written by an earlier run.
+    /// Continue from a snapshot written by an earlier run: its settings are the run's (an
+    /// option that contradicts one is an error).
     #[arg(long)]
     pub restart: Option<PathBuf>,
+    /// Replace the files of another run in `--out` (a directory holding them is refused
+    /// otherwise, unless the run continues that run with `--restart`).
+    #[arg(long)]
+    pub overwrite: bool,
     /// No progress bar or progress lines (for studies that run many cases).
     #[arg(long)]
     pub quiet: bool,

@@ -14,7 +14,7 @@ fn main() {
         }
         cli::Command::Spectrum(args) => spectrum::run(&args),
         cli::Command::Ftle(args) => ftle::run(&args),
-        cli::Command::Study(args) => study::run(&args),
+        cli::Command::Study(study) => study::run(&study),
     };
     if let Err(message) = result {
         eprintln!("error: {message}");

@@ -178,6 +178,59 @@ pub fn scalar_field(
 ) -> Result<(), String> {
     register_font();
     let fail = |e: &dyn std::fmt::Display| format!("cannot draw {}: {e}", path.display());
+    let root = BitMapBackend::new(path, (760, 700)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| fail(&e))?;
+    let caption = |lo: f64, hi: f64, min: f64, max: f64| {
+        format!("{title}: {lo:.3} (blue) to {hi:.3} (red), of {min:.3} to {max:.3}")
+    };
+    draw_scalar_field(&root, points, xs, ys, (&caption, 18)).map_err(|e| fail(&e))?;
+    root.present().map_err(|e| fail(&e))
+}
+
+/// One tile of [`scalar_fields`]: a caption and the particles' (x, y, value).
+pub struct FieldTile {
+    /// The caption (the colour range is added to it).
+    pub title: String,
+    /// The points.
+    pub points: Vec<(f64, f64, f64)>,
+}
+
+/// Several fields of one box as tiles, `columns` to a row, each with its own colour range
+/// (the 1st to 99th percentile, in the caption): the same flow computed by several models,
+/// side by side.
+pub fn scalar_fields(
+    path: &Path,
+    tiles: &[FieldTile],
+    columns: usize,
+    xs: (f64, f64),
+    ys: (f64, f64),
+) -> Result<(), String> {
+    register_font();
+    let fail = |e: &dyn std::fmt::Display| format!("cannot draw {}: {e}", path.display());
+    let columns = columns.clamp(1, tiles.len().max(1));
+    let rows = tiles.len().div_ceil(columns).max(1);
+    let root = BitMapBackend::new(path, (460 * columns as u32, 450 * rows as u32)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| fail(&e))?;
+    for (area, tile) in root.split_evenly((rows, columns)).iter().zip(tiles) {
+        let caption = |lo: f64, hi: f64, _: f64, _: f64| format!("{}: {lo:.1} to {hi:.1}", tile.title);
+        draw_scalar_field(area, &tile.points, xs, ys, (&caption, 15)).map_err(|e| fail(&e))?;
+    }
+    root.present().map_err(|e| fail(&e))
+}
+
+/// The caption of a field from its colour range (1st and 99th percentile) and its extremes,
+/// and the caption's size in points.
+type Caption<'a> = (&'a dyn Fn(f64, f64, f64, f64) -> String, u32);
+
+/// Draws [`scalar_field`]'s picture on `area`.
+fn draw_scalar_field<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    points: &[(f64, f64, f64)],
+    xs: (f64, f64),
+    ys: (f64, f64),
+    (caption, font): Caption,
+) -> Result<(), String> {
+    let fail = |e: &dyn std::fmt::Display| e.to_string();
     // The colours span the 1st to 99th percentile, so that a few extreme particles (at a
     // body's surface, say) do not wash out the rest; those beyond take the end colours.
     let mut sorted: Vec<f64> = points.iter().map(|p| p.2).filter(|v| v.is_finite()).collect();
@@ -186,10 +239,9 @@ pub fn scalar_field(
     let (lo, hi) = (percentile(0.01).unwrap_or(0.0), percentile(0.99).unwrap_or(1.0));
     let (min, max) = (sorted.first().copied().unwrap_or(0.0), sorted.last().copied().unwrap_or(1.0));
     let span = if hi > lo { hi - lo } else { 1.0 };
-    let root = BitMapBackend::new(path, (760, 700)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| fail(&e))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(format!("{title}: {lo:.3} (blue) to {hi:.3} (red), of {min:.3} to {max:.3}"), ("sans-serif", 18))
+    let (width, _) = area.dim_in_pixel();
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption(lo, hi, min, max), ("sans-serif", font))
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(50)
@@ -203,7 +255,7 @@ pub fn scalar_field(
             (a.min(p.0), b.max(p.0), c.min(p.1), d.max(p.1))
         });
     let spacing = ((x_hi - x_lo) * (y_hi - y_lo) / finite.len().max(1) as f64).sqrt();
-    let pixels = 640.0 * spacing / (xs.1 - xs.0).max(ys.1 - ys.0);
+    let pixels = (width as f64 - 120.0).max(100.0) * spacing / (xs.1 - xs.0).max(ys.1 - ys.0);
     let size = (0.5 * pixels).clamp(1.0, 6.0) as i32;
     chart
         .draw_series(points.iter().filter(|p| p.2.is_finite()).map(|&(x, y, v)| {
@@ -211,7 +263,7 @@ pub fn scalar_field(
             Circle::new((x, y), size, HSLColor(0.66 * (1.0 - s), 0.9, 0.5).filled())
         }))
         .map_err(|e| fail(&e))?;
-    root.present().map_err(|e| fail(&e))
+    Ok(())
 }
 
 /// One panel of [`curves`]: a title and labelled lines of (x, y) points.

@@ -44,6 +44,10 @@ pub struct SpectrumSummary {
     pub csv: String,
     /// The plot written.
     pub png: String,
+    /// The shells' wavenumbers k (in units of the fundamental) and energies E(k), for the
+    /// studies' figures (the CSV has them too).
+    #[serde(skip)]
+    pub shells: Vec<(f64, f64)>,
 }
 
 /// Runs `sph spectrum` and prints its summary.
@@ -138,6 +142,7 @@ fn spectrum_of<const D: usize, K: Kernel<D>>(
         fft_seconds,
         csv: csv.display().to_string(),
         png: png.display().to_string(),
+        shells: shells.iter().copied().zip(spectrum.energy.iter().copied()).collect(),
     })
 }
 
@@ -175,7 +180,7 @@ fn parse_method(name: &str) -> Result<Method, String> {
 }
 
 /// A snapshot file, or the one with the largest step count in a directory.
-fn snapshot_of(path: &Path) -> Result<PathBuf, String> {
+pub fn snapshot_of(path: &Path) -> Result<PathBuf, String> {
     if path.is_file() {
         return Ok(path.to_path_buf());
     }

@@ -60,6 +60,91 @@ fn a_restarted_run_without_a_skin_ends_bit_identical_too() {
     assert!(!a.get("fluid").unwrap().has("x_nnps"));
 }
 
+/// A restart is the run it continues: the options left out come from the snapshot (here the
+/// resolution, the scheme and the Reynolds number), one that contradicts it is refused with
+/// both values, and only the free ones (tf, outputs, out, threads, ...) may change.
+#[test]
+fn a_restart_takes_its_settings_from_the_snapshot_and_refuses_others() {
+    let whole = tempfile::tempdir().unwrap();
+    let base = "sph run tgv2d --scheme edac --nx 16 --re 100 --tf 0.02 --outputs 2 --kernel wendland-c2";
+    simulate(&format!("{base} --out {}", whole.path().display())).unwrap();
+    let middle = std::fs::read_dir(whole.path())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| {
+            p.extension().is_some_and(|e| e == "hdf5") && (read_snapshot::<2>(p).unwrap().1.t - 0.01).abs() < 1e-9
+        })
+        .unwrap();
+    let settings = sph_runtime::io::read_run_settings(&middle).unwrap().unwrap();
+    for (name, value) in [("case", "tgv2d"), ("nx", "16"), ("re", "100"), ("scheme", "edac"), ("integrator", "pec")] {
+        assert!(settings.contains(&(name.into(), value.into())), "{name} = {value} in {settings:?}");
+    }
+    assert!(!settings.iter().any(|(name, _)| name == "tf" || name == "out"), "tf and out are free: {settings:?}");
+
+    // Nothing but the snapshot, another directory and thread count: the same run.
+    let resumed = tempfile::tempdir().unwrap();
+    let shown = middle.display();
+    let summary = simulate(&format!(
+        "sph run tgv2d --tf 0.02 --outputs 2 --threads 1 --out {} --restart {shown}",
+        resumed.path().display()
+    ))
+    .unwrap();
+    assert_eq!(
+        (summary.get("nx"), summary.scheme.as_str(), summary.kernel.as_str()),
+        (Some(16.0), "edac", "wendland-c2")
+    );
+    let (a, _) = read_snapshot::<2>(last_snapshot(whole.path())).unwrap();
+    let (b, _) = read_snapshot::<2>(last_snapshot(resumed.path())).unwrap();
+    assert!(a == b, "the restart differs from the uninterrupted run");
+    // The same values spelt otherwise are the same values.
+    let again = tempfile::tempdir().unwrap();
+    simulate(&format!("sph run tgv2d --re 1e2 --nx 16 --out {} --restart {shown}", again.path().display())).unwrap();
+
+    let refused = |flags: &str| {
+        let line = format!("sph run tgv2d {flags} --restart {shown}");
+        simulate(&line).expect_err(&line)
+    };
+    let continues = "a restart continues its run (leave the option out, or start a new run without --restart)";
+    assert_eq!(refused("--nx 24"), format!("--nx 24: the snapshot {shown} is of a run with --nx 16; {continues}"));
+    assert_eq!(
+        refused("--scheme wcsph"),
+        format!("--scheme wcsph: the snapshot {shown} is of a run with --scheme edac; {continues}")
+    );
+    assert!(refused("--re 400").starts_with("--re 400: the snapshot"));
+    assert!(refused("--kernel quintic").contains("is of a run with --kernel wendland-c2"));
+    assert!(refused("--integrator rk4").contains("is of a run with --integrator pec"));
+    assert!(refused("--turbulence smagorinsky").contains("is of a run with --turbulence none"));
+    assert_eq!(
+        refused("--dt 0.001"),
+        format!("--dt 0.001: the snapshot {shown} is of a run without --dt; {continues}")
+    );
+    let other = simulate(&format!("sph run cavity --restart {shown}")).unwrap_err();
+    assert_eq!(other, format!("--restart {shown}: the snapshot is of a `tgv2d` run, not of `cavity`"));
+}
+
+/// A second run into a directory with a run's files is refused, unless it continues that run
+/// or `--overwrite` replaces it; either way the directory then holds one run's snapshots.
+#[test]
+fn two_runs_cannot_share_a_directory() {
+    let dir = tempfile::tempdir().unwrap();
+    let shown = dir.path().display();
+    let base = "sph run tgv2d --scheme edac --re 100 --tf 0.02 --outputs 2";
+    simulate(&format!("{base} --nx 16 --out {shown}")).unwrap();
+    let e = simulate(&format!("{base} --nx 20 --out {shown}")).unwrap_err();
+    assert!(e.starts_with(&format!("--out {shown} holds the files of another run (")), "{e}");
+    assert!(e.ends_with("or replace it with --overwrite"), "{e}");
+    let snapshot = last_snapshot(dir.path());
+    simulate(&format!("sph run tgv2d --tf 0.03 --outputs 3 --out {shown} --restart {}", snapshot.display())).unwrap();
+    simulate(&format!("{base} --nx 20 --out {shown} --overwrite")).unwrap();
+    let (particles, _) = read_snapshot::<2>(last_snapshot(dir.path())).unwrap();
+    assert_eq!(particles.get("fluid").unwrap().len(), 400, "the new run's snapshots");
+    let snapshots = std::fs::read_dir(dir.path())
+        .unwrap()
+        .filter(|e| e.as_ref().unwrap().path().extension().is_some_and(|x| x == "hdf5"));
+    assert_eq!(snapshots.count(), 3, "t = 0, 0.01 and 0.02 of the new run alone");
+    assert!(!dir.path().join(".sph-run.lock").exists());
+}
+
 #[test]
 fn bad_arguments_are_one_line_errors() {
     let cases = [

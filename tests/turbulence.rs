@@ -2,7 +2,7 @@
 //! numbers, the settings, and the errors.
 
 use clap::Parser;
-use sph::cli::{Cli, Command};
+use sph::cli::{Cli, Command, Study};
 use sph::driver::Summary;
 
 fn try_run(line: &str) -> Result<Summary, String> {
@@ -127,10 +127,11 @@ fn bad_turbulence_settings_are_one_line_errors() {
 fn the_study_writes_its_plots_and_tables() {
     let dir = std::env::temp_dir().join(format!("sph-study-test-{}", std::process::id()));
     let line = format!("sph study eddy-viscosity --nx 8 --tf 0.02 --outputs 2 --schemes edac --out {}", dir.display());
-    let Command::Study(args) = Cli::try_parse_from(line.split_whitespace()).unwrap().command else {
-        panic!("not a study command")
+    let Command::Study(Study::EddyViscosity(args)) = Cli::try_parse_from(line.split_whitespace()).unwrap().command
+    else {
+        panic!("not the eddy-viscosity study")
     };
-    sph::study::run(&args).unwrap();
+    sph::study::eddy_viscosity::run(&args).unwrap();
     for file in ["kinetic_energy.png", "eddy_viscosity.png", "table.md", "study.csv", "histories.csv"] {
         assert!(dir.join(file).is_file(), "{file} is missing");
     }
@@ -142,16 +143,92 @@ fn the_study_writes_its_plots_and_tables() {
     assert_eq!(csv.lines().count(), 1 + 2 * 8);
     std::fs::remove_dir_all(&dir).unwrap();
 
+    let unknown = Cli::try_parse_from("sph study k-epsilon".split_whitespace()).unwrap_err().to_string();
+    assert!(unknown.contains("unrecognized subcommand 'k-epsilon'"), "{unknown}");
     let mut bad = args.clone();
-    bad.study = "k-epsilon".into();
-    assert_eq!(sph::study::run(&bad).unwrap_err(), "unknown study `k-epsilon`: the studies are eddy-viscosity");
-    bad.study = "eddy-viscosity".into();
     bad.schemes = "edac,sph".into();
-    assert!(sph::study::run(&bad).unwrap_err().starts_with("unknown scheme `sph`"));
+    assert!(sph::study::eddy_viscosity::run(&bad).unwrap_err().starts_with("unknown scheme `sph`"));
+    bad.threads = Some(0);
+    assert_eq!(
+        sph::study::run(&Study::EddyViscosity(bad.clone())).unwrap_err(),
+        "--threads 0: at least one thread is needed"
+    );
+    bad.threads = None;
     bad.schemes = "edac,delta-les".into();
     assert_eq!(
-        sph::study::run(&bad).unwrap_err(),
+        sph::study::eddy_viscosity::run(&bad).unwrap_err(),
         "--schemes delta-les: the scheme `delta-les` takes no eddy-viscosity model (it has its own closure); \
          the study compares the models on wcsph, edac, tvf, delta-plus"
     );
+}
+
+/// `sph study les` on a tiny box: every figure and table, one row per run and flow, a run
+/// read back (not run again) when its record holds the same command, a recorded failure in
+/// the table, and the wrong arguments refused before any run.
+#[test]
+fn the_les_study_writes_its_figures_reads_back_its_runs_and_reports_failures() {
+    let dir = std::env::temp_dir().join(format!("sph-les-study-test-{}", std::process::id()));
+    let line = format!(
+        "sph study les --nx 16 --tf 0.02 --rows 4 --re 1e4,1e6 --entries delta-les,edac,edac+smagorinsky --out {}",
+        dir.display()
+    );
+    let Command::Study(Study::Les(args)) = Cli::try_parse_from(line.split_whitespace()).unwrap().command else {
+        panic!("not the LES study")
+    };
+    sph::study::les::run(&args).unwrap();
+    let files = ["kinetic_energy.png", "enstrophy.png", "spectra.png", "table.md", "study.csv", "histories.csv"];
+    for file in files.iter().chain(&["vorticity-shear-layer.png", "vorticity-forced-tgv2d-re1e4.png"]) {
+        assert!(dir.join(file).is_file(), "{file} is missing");
+    }
+    let table = std::fs::read_to_string(dir.join("table.md")).unwrap();
+    for flow in ["### forced-tgv2d, Re = 1e4", "### forced-tgv2d, Re = 1e6", "### shear-layer"] {
+        assert!(table.contains(flow), "{flow}: {table}");
+    }
+    for run in ["delta-les", "edac", "edac+smagorinsky"] {
+        assert_eq!(table.matches(&format!("\n| {run} | ")).count(), 3, "{run}: one row per flow");
+    }
+    let csv = std::fs::read_to_string(dir.join("study.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 3 * 3);
+    // The forced flow starts at rest and takes work from the force; the shear layer loses energy.
+    let row = csv.lines().find(|l| l.starts_with("forced-tgv2d-re1e4,edac,")).unwrap();
+    let cells: Vec<f64> = row.split(',').skip(2).take(6).map(|c| c.parse().unwrap()).collect();
+    assert!(cells[0] > 0.0 && cells[5] > 0.0, "E_k and the work of the force: {row}");
+
+    // A second study with the same commands runs nothing: the records and figures stay.
+    let record = dir.join("runs/shear-layer/edac/study-record.json");
+    let written = std::fs::metadata(&record).unwrap().modified().unwrap();
+    sph::study::les::run(&args).unwrap();
+    assert_eq!(std::fs::metadata(&record).unwrap().modified().unwrap(), written);
+    assert_eq!(std::fs::read_to_string(dir.join("study.csv")).unwrap(), csv);
+
+    // A run recorded as failed (a blow-up, say) is a row that says so, and the rest go on.
+    let text = std::fs::read_to_string(&record).unwrap();
+    let command = serde_json::from_str::<serde_json::Value>(&text).unwrap()["command"].clone();
+    let failed = serde_json::json!({ "command": command, "error": "a non-finite value at t = 0.01" });
+    std::fs::write(&record, failed.to_string()).unwrap();
+    sph::study::les::run(&args).unwrap();
+    let table = std::fs::read_to_string(dir.join("table.md")).unwrap();
+    assert!(table.contains("| edac | failed: a non-finite value at t = 0.01 |"), "{table}");
+    assert_eq!(table.matches("\n| edac | ").count(), 3);
+    std::fs::remove_dir_all(&dir).unwrap();
+
+    let refused = |change: &dyn Fn(&mut sph::cli::LesStudyArgs)| {
+        let mut bad = args.clone();
+        bad.out = dir.join("never");
+        change(&mut bad);
+        let e = sph::study::les::run(&bad).unwrap_err();
+        assert!(!dir.join("never").join("runs").exists(), "{e}: nothing is run");
+        e
+    };
+    assert_eq!(
+        refused(&|a| a.cases = "forced-tgv2d,cavity".into()),
+        "--cases forced-tgv2d,cavity: unknown case `cavity`: the study runs forced-tgv2d, shear-layer"
+    );
+    assert_eq!(refused(&|a| a.re = "1e4,-5".into()), "--re 1e4,-5: `-5` is not a positive Reynolds number");
+    assert!(
+        refused(&|a| a.entries = Some("edac,tvf+delta-les".into())).contains("does not take the model `delta-les`")
+    );
+    assert!(refused(&|a| a.nx = 8).contains("at least 16 particles per side"));
+    assert_eq!(refused(&|a| a.tf = Some(0.0)), "--tf 0: must be a positive time");
+    std::fs::remove_dir_all(&dir).unwrap();
 }

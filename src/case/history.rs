@@ -87,20 +87,29 @@ impl History {
     /// the diagnostics of the run a restart continues. `None` when there is no such file or
     /// it holds other columns.
     pub fn read_until(&self, path: &Path, t: f64) -> Option<History> {
-        let text = fs::read_to_string(path).ok()?;
-        let mut lines = text.lines();
-        let header: Vec<&str> = lines.next()?.split(',').collect();
-        if header != self.columns {
+        let mut history = History::read(path)?;
+        if history.columns != self.columns {
             return None;
         }
-        let mut history = History { columns: self.columns.clone(), rows: Vec::new() };
+        history.rows.retain(|row| row[0] <= t * (1.0 + 1e-12));
+        Some(history)
+    }
+
+    /// The history a `diagnostics.csv` at `path` holds, whatever its columns; `None` when
+    /// there is no such file or a cell is not a number. A row of another length (the last
+    /// line of a run killed while writing it) is left out.
+    pub fn read(path: &Path) -> Option<History> {
+        let text = fs::read_to_string(path).ok()?;
+        let mut lines = text.lines();
+        let columns: Vec<String> = lines.next()?.split(',').map(str::to_owned).collect();
+        let mut rows = Vec::new();
         for line in lines {
             let row: Vec<f64> = line.split(',').map(|c| c.trim().parse().ok()).collect::<Option<_>>()?;
-            if row.len() == self.columns.len() && row[0] <= t * (1.0 + 1e-12) {
-                history.rows.push(row);
+            if row.len() == columns.len() {
+                rows.push(row);
             }
         }
-        Some(history)
+        Some(History { columns, rows })
     }
 }
 
@@ -123,5 +132,6 @@ mod tests {
         let read = history.read_until(&file, 0.25).unwrap();
         assert_eq!(read.rows(), &history.rows()[..1]);
         assert!(History::new(["other"]).read_until(&file, 1.0).is_none());
+        assert_eq!(History::read(&file).unwrap(), history);
     }
 }

@@ -83,7 +83,7 @@ pub struct Finished<'a, const D: usize> {
     pub history: &'a History,
     /// The time reached.
     pub t: f64,
-    /// The scheme's name, for titles.
+    /// The run's name, for titles: the scheme's, with its model (`edac+smagorinsky`).
     pub scheme: &'a str,
     /// The output directory, where the case writes its figures and tables; `None` when the
     /// run writes no files.

@@ -6,7 +6,7 @@ pub mod beltrami;
 pub mod build;
 pub mod cavity;
 pub mod dam_break;
-mod dissipation;
+pub(crate) mod dissipation;
 pub mod driven_box;
 mod exact;
 pub mod forced_tgv2d;

@@ -19,6 +19,7 @@
 //! # Ok::<(), String>(())
 //! ```
 
+pub mod directory;
 pub mod domain;
 pub mod memory;
 mod output;
@@ -76,6 +77,14 @@ pub struct Settings {
     pub wall: WallCondition,
     /// Settings to name in the summary (the turbulence model, say).
     pub labels: Vec<(String, String)>,
+    /// The run's name in the figures' titles (the scheme and its model, `edac+smagorinsky`);
+    /// the scheme's name when `None`.
+    pub title: Option<String>,
+    /// Replace the files of another run in `out` (else such a directory is refused).
+    pub overwrite: bool,
+    /// The settings a restart must keep, (option, value) as the command line had them,
+    /// written into every snapshot; empty for a run set up in code.
+    pub record: Vec<(String, String)>,
 }
 
 impl Settings {
@@ -100,6 +109,9 @@ impl Settings {
             skin: 0.2,
             wall: WallCondition::default(),
             labels: Vec::new(),
+            title: None,
+            overwrite: false,
+            record: Vec::new(),
         }
     }
 
@@ -189,6 +201,12 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
     build: impl FnOnce(&FluidParameters) -> Scheme<D>,
 ) -> Result<Outcome, String> {
     settings.check()?;
+    // Held to the end of the run, on every path out of this function.
+    let _claim = settings
+        .out
+        .as_deref()
+        .map(|dir| directory::claim(dir, settings.restart.as_deref(), settings.overwrite))
+        .transpose()?;
     let err = |e: sph_runtime::SphError| e.to_string();
     let fluid = case.fluid();
     let parameters = fluid_parameters(&fluid, case.time_step(), settings);
@@ -254,7 +272,7 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
             solver.time()
         ));
     }
-    let mut output = Output::new(settings.out.clone(), case.name());
+    let mut output = Output::new(settings.out.clone(), case.name(), settings.record.clone());
     // The diagnostics rows; every `rows_per_output`-th is also a snapshot.
     let rows = settings.rows().expect("validated");
     let mut stations: Vec<f64> = case.times().into_iter().filter(|t| t.is_finite() && *t > 0.0 && *t < tf).collect();
@@ -313,13 +331,9 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
     if history.is_empty() {
         return Err("no output was written".into());
     }
-    let finished = Finished {
-        system: &solver.system,
-        history: &history,
-        t: solver.time(),
-        scheme: &scheme_name,
-        dir: output.dir(),
-    };
+    let title = settings.title.clone().unwrap_or_else(|| scheme_name.clone());
+    let finished =
+        Finished { system: &solver.system, history: &history, t: solver.time(), scheme: &title, dir: output.dir() };
     let compared = case.report(&finished)?;
     let last = history.rows().last().expect("not empty");
     let results =

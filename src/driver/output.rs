@@ -4,7 +4,9 @@
 
 use std::path::{Path, PathBuf};
 
-use sph_runtime::io::{SolverInfo, XdmfSnapshot, snapshot_file_name, write_snapshot, write_xdmf, write_xdmf_series};
+use sph_runtime::io::{
+    SolverInfo, XdmfSnapshot, snapshot_file_name, write_snapshot_of_run, write_xdmf, write_xdmf_series,
+};
 use sph_runtime::solver::Solver;
 
 use crate::case::History;
@@ -15,12 +17,15 @@ pub struct Output {
     name: String,
     series: Vec<XdmfSnapshot>,
     last: Option<String>,
+    /// The run's settings, in every snapshot.
+    record: Vec<(String, String)>,
 }
 
 impl Output {
-    /// Files named after the case `name` in `dir`; nothing is written without a directory.
-    pub fn new(dir: Option<PathBuf>, name: &str) -> Self {
-        Output { dir, name: name.into(), series: Vec::new(), last: None }
+    /// Files named after the case `name` in `dir`, the snapshots carrying the run's settings
+    /// `record`; nothing is written without a directory.
+    pub fn new(dir: Option<PathBuf>, name: &str, record: Vec<(String, String)>) -> Self {
+        Output { dir, name: name.into(), series: Vec::new(), last: None, record }
     }
 
     /// The directory, if the run writes files.
@@ -41,7 +46,7 @@ impl Output {
         let particles = solver.system.particles();
         let name = snapshot_file_name(&self.name, info.count);
         let file = dir.join(&name);
-        write_snapshot(&file, particles, &info).map_err(err)?;
+        write_snapshot_of_run(&file, particles, &info, &self.record).map_err(err)?;
         write_xdmf(file.with_extension("xdmf"), &name, particles, &info).map_err(err)?;
         self.series.push(XdmfSnapshot::of(name, particles, &info));
         write_xdmf_series(dir.join(format!("{}.xdmf", self.name)), &self.series).map_err(err)?;

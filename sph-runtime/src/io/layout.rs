@@ -28,6 +28,11 @@ pub(crate) const FORMAT_VERSION: i64 = 1;
 pub(crate) const ATTR_DIMENSION: &str = "dimension";
 /// Attribute of `particles`: the set names, in the order of [`Particles::sets`].
 pub(crate) const ATTR_SET_NAMES: &str = "set_names";
+/// Root attributes: the names and values of the settings of the run that wrote the file
+/// (what a restart must keep), two string arrays of one length; absent when not given.
+pub(crate) const ATTR_RUN_SETTINGS: &str = "run_settings";
+/// See [`ATTR_RUN_SETTINGS`].
+pub(crate) const ATTR_RUN_VALUES: &str = "run_values";
 /// Attribute of `particles/<set>`: the property names, in the order they were added.
 pub(crate) const ATTR_PROPERTY_NAMES: &str = "property_names";
 /// Attribute of `particles/<set>`: the kind of each property (`scalar`, `vector`, `tensor`).

@@ -73,8 +73,8 @@ mod snapshot_tests;
 mod test_support;
 
 pub use layout::{PropertyLayout, SetLayout, SnapshotLayout};
-pub use reader::{read_layout, read_snapshot};
-pub use writer::write_snapshot;
+pub use reader::{read_layout, read_run_settings, read_snapshot};
+pub use writer::{write_snapshot, write_snapshot_of_run};
 pub use xdmf::{XdmfSnapshot, write_xdmf, write_xdmf_series};
 
 use std::path::{Path, PathBuf};

@@ -37,6 +37,25 @@ pub fn read_snapshot<const D: usize>(path: impl AsRef<Path>) -> Result<(Particle
     Ok((particles, info))
 }
 
+/// The settings of the run that wrote the snapshot, as
+/// [`write_snapshot_of_run`](super::write_snapshot_of_run) stored them; `None` for a file
+/// written without them.
+pub fn read_run_settings(path: impl AsRef<Path>) -> Result<Option<Vec<(String, String)>>> {
+    let path = path.as_ref();
+    let cx = FileContext::new(path, "cannot read snapshot");
+    let r = Reader::open(&cx, path)?;
+    let root = &r.file;
+    if !r.has_attr(root, layout::ATTR_RUN_SETTINGS)? {
+        return Ok(None);
+    }
+    let names = r.attr_strs(root, "/", layout::ATTR_RUN_SETTINGS)?;
+    let values = r.attr_strs(root, "/", layout::ATTR_RUN_VALUES)?;
+    if names.len() != values.len() {
+        return Err(cx.err(format!("{} run settings but {} values", names.len(), values.len())));
+    }
+    Ok(Some(names.into_iter().zip(values).collect()))
+}
+
 /// Reads only the shape of a snapshot (dimension, sets, their sizes and properties) and the
 /// solver state, without the particle values: enough to write an XDMF file for it.
 pub fn read_layout(path: impl AsRef<Path>) -> Result<(SnapshotLayout, SolverInfo)> {

@@ -9,7 +9,9 @@ use hdf5::{File, Group, Location};
 
 use crate::SphError;
 use crate::io::test_support::{assert_bit_identical, info, sample};
-use crate::io::{SnapshotLayout, SolverInfo, read_layout, read_snapshot, write_snapshot};
+use crate::io::{
+    SnapshotLayout, SolverInfo, read_layout, read_run_settings, read_snapshot, write_snapshot, write_snapshot_of_run,
+};
 use crate::particles::{Particles, PropertyKind};
 
 fn round_trip<const D: usize>() {
@@ -24,6 +26,24 @@ fn round_trip<const D: usize>() {
     assert_eq!(back_info.dt.to_bits(), info().dt.to_bits());
     assert_eq!(back_info.count, info().count);
     assert!(!dir.path().join("run_7.hdf5.partial").exists(), "the partial file is renamed");
+}
+
+/// The run's settings come back as written, in order; a file written without them has none,
+/// and its particles are the same either way.
+#[test]
+fn the_run_settings_travel_with_the_snapshot() {
+    let dir = tempfile::tempdir().unwrap();
+    let (with, without) = (dir.path().join("with_1.hdf5"), dir.path().join("without_1.hdf5"));
+    let particles = sample::<2>();
+    let run: Vec<(String, String)> = [("case", "tgv2d"), ("nx", "32"), ("scheme", "edac"), ("kernel", "quintic")]
+        .map(|(n, v)| (n.into(), v.into()))
+        .to_vec();
+    write_snapshot_of_run(&with, &particles, &info(), &run).unwrap();
+    write_snapshot(&without, &particles, &info()).unwrap();
+    assert_eq!(read_run_settings(&with).unwrap(), Some(run));
+    assert_eq!(read_run_settings(&without).unwrap(), None);
+    assert_eq!(read_snapshot::<2>(&with).unwrap().0, read_snapshot::<2>(&without).unwrap().0);
+    assert!(message(read_run_settings(dir.path().join("none_1.hdf5")).unwrap_err()).contains("none_1.hdf5"));
 }
 
 #[test]

@@ -23,6 +23,17 @@ pub fn write_snapshot<const D: usize>(
     particles: &Particles<D>,
     info: &SolverInfo,
 ) -> Result<()> {
+    write_snapshot_of_run(path, particles, info, &[])
+}
+
+/// [`write_snapshot`] with the settings of the run that writes it, (name, value) pairs that
+/// [`read_run_settings`](super::read_run_settings) gives back: what a restart must keep.
+pub fn write_snapshot_of_run<const D: usize>(
+    path: impl AsRef<Path>,
+    particles: &Particles<D>,
+    info: &SolverInfo,
+    run: &[(String, String)],
+) -> Result<()> {
     let path = path.as_ref();
     let cx = FileContext::new(path, "cannot write snapshot");
     let shape = SnapshotLayout::of(particles);
@@ -32,7 +43,7 @@ pub fn write_snapshot<const D: usize>(
     }
 
     let partial = partial_path(path);
-    let written = write_file(&cx, &partial, particles, info);
+    let written = write_file(&cx, &partial, particles, info, run);
     let renamed = written.and_then(|()| {
         fs::rename(&partial, path)
             .map_err(|e| cx.err(format!("renaming the complete `{}` to it failed: {e}", partial.display())))
@@ -49,6 +60,7 @@ fn write_file<const D: usize>(
     target: &Path,
     particles: &Particles<D>,
     info: &SolverInfo,
+    run: &[(String, String)],
 ) -> Result<()> {
     let file = cx.h5(|| format!("creating `{}`", target.display()), hdf5::File::create(target))?;
     {
@@ -56,6 +68,11 @@ fn write_file<const D: usize>(
         w.attr_str(&file, "/", layout::ATTR_FORMAT, layout::FORMAT)?;
         w.attr_scalar(&file, "/", layout::ATTR_FORMAT_VERSION, layout::FORMAT_VERSION)?;
         w.attr_scalar(&file, "/", layout::ATTR_DIMENSION, D as i64)?;
+        if !run.is_empty() {
+            let (names, values): (Vec<&str>, Vec<&str>) = run.iter().map(|(n, v)| (n.as_str(), v.as_str())).unzip();
+            w.attr_strs(&file, "/", layout::ATTR_RUN_SETTINGS, &names)?;
+            w.attr_strs(&file, "/", layout::ATTR_RUN_VALUES, &values)?;
+        }
 
         let solver = w.group(&file, layout::SOLVER_DATA)?;
         w.attr_scalar(&solver, layout::SOLVER_DATA, "t", info.t)?;

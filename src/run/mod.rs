@@ -5,6 +5,8 @@
 use clap::{Arg, ArgMatches, Args, Command, FromArgMatches};
 use schemes::{SchemeName, Turbulence, TurbulenceModel, WallCondition};
 
+mod restart;
+
 use crate::case::{Case, Values};
 use crate::cases::{self, CaseEntry};
 use crate::cli::RunArgs;
@@ -96,15 +98,23 @@ pub fn parse(args: &[String]) -> Result<Request, ParseError> {
         return Err(ParseError::Help(general_help()));
     };
     let case = cases::find(name).map_err(ParseError::Invalid)?;
-    let matches = command(case)
-        .try_get_matches_from(std::iter::once(format!("sph run {name}")).chain(args[1..].iter().cloned()))
-        .map_err(ParseError::Clap)?;
+    let matches_of = |words: &[String]| {
+        command(case)
+            .try_get_matches_from(std::iter::once(format!("sph run {name}")).chain(words.iter().cloned()))
+            .map_err(ParseError::Clap)
+    };
+    let mut matches = matches_of(&args[1..])?;
+    if let Some(file) = matches.get_one::<std::path::PathBuf>("restart").filter(|f| f.is_file()).cloned() {
+        let words = restart::continued(case, &args[1..], &matches, &file).map_err(ParseError::Invalid)?;
+        matches = matches_of(&words)?;
+    }
     let run = RunArgs::from_arg_matches(&matches).map_err(ParseError::Clap)?;
     let values = case_values(case, &matches).map_err(ParseError::Invalid)?;
-    let launch = launch_of(&run).map_err(ParseError::Invalid)?;
+    let mut launch = launch_of(&run).map_err(ParseError::Invalid)?;
     if run.threads == Some(0) {
         return Err(ParseError::Invalid("--threads 0: at least one thread is needed".into()));
     }
+    launch.settings.record = restart::record(case, &matches, launch.settings.integrator.name());
     Ok(Request { case, values, launch, threads: run.threads })
 }
 
@@ -133,6 +143,7 @@ fn launch_of(args: &RunArgs) -> Result<Launch, String> {
     settings.rows_per_output = args.rows_per_output;
     settings.out = args.out.clone();
     settings.restart = args.restart.clone();
+    settings.overwrite = args.overwrite;
     settings.max_steps = args.max_steps;
     settings.dt = args.dt;
     settings.quiet = args.quiet;
@@ -149,6 +160,7 @@ fn launch_of(args: &RunArgs) -> Result<Launch, String> {
     } else {
         settings.labels = vec![("turbulence".into(), "none".into()), ("filter_width".into(), "none".into())];
     }
+    settings.title = turbulence.as_ref().map(|t| format!("{scheme}+{}", t.model));
     Ok(Launch { scheme, turbulence, settings, wall_given: args.wall.is_some() })
 }
 

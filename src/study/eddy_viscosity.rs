@@ -8,7 +8,7 @@ use std::fs;
 use std::path::Path;
 
 use crate::case::History;
-use crate::cli::StudyArgs;
+use crate::cli::EddyViscosityArgs as StudyArgs;
 use crate::driver::Summary;
 use crate::plot::{self, Panel};
 use crate::run::simulate_line_with_history;
@@ -26,11 +26,8 @@ struct Run {
     history: History,
 }
 
-/// Runs `sph study`.
+/// Runs `sph study eddy-viscosity`.
 pub fn run(args: &StudyArgs) -> Result<(), String> {
-    if args.study != "eddy-viscosity" {
-        return Err(format!("unknown study `{}`: the studies are eddy-viscosity", args.study));
-    }
     let schemes: Vec<&str> = args.schemes.split(',').map(str::trim).collect();
     for scheme in &schemes {
         let name: schemes::SchemeName = scheme.parse()?;

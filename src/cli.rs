@@ -71,7 +71,7 @@ pub struct LesStudyArgs {
     #[arg(long, default_value = "out/study-les")]
     pub out: PathBuf,
     /// Worker threads (default: all cores).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, value_parser = threads)]
     pub threads: Option<usize>,
 }
 
@@ -100,7 +100,7 @@ pub struct EddyViscosityArgs {
     #[arg(long, default_value = "out/study-eddy-viscosity")]
     pub out: PathBuf,
     /// Worker threads (default: all cores).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, value_parser = threads)]
     pub threads: Option<usize>,
 }
 
@@ -160,6 +160,29 @@ pub struct SpectrumArgs {
     pub out: Option<PathBuf>,
 }
 
+/// A count option's value: a whole number ≥ 0, with a message that says so (not clap's tip
+/// about `--` for a negative one).
+pub fn count(text: &str) -> Result<u64, String> {
+    text.parse().map_err(|_| format!("must be a whole number ≥ 0, not `{}`", shortened(text)))
+}
+
+/// A thread count: a whole number ≥ 1.
+pub fn threads(text: &str) -> Result<usize, String> {
+    match text.parse::<usize>() {
+        Ok(0) => Err("at least one thread is needed".into()),
+        Ok(n) => Ok(n),
+        Err(_) => Err(format!("must be a whole number ≥ 1, not `{}`", shortened(text))),
+    }
+}
+
+/// At most 40 characters of `text`, for messages that echo a value.
+fn shortened(text: &str) -> String {
+    match text.char_indices().nth(40) {
+        Some((end, _)) => format!("{}…", &text[..end]),
+        None => text.to_string(),
+    }
+}
+
 /// `sph run CASE ...` as typed: the case decides which options there are, so the words are
 /// parsed by [`crate::run::parse`] once the case is known.
 #[derive(Debug, Clone, Args)]
@@ -190,10 +213,10 @@ pub struct RunArgs {
     /// smag-mcg.
     #[arg(long, default_value = "none")]
     pub turbulence: String,
-    /// Filter width Δ of the turbulence model: dx (the particle spacing), dx-sqrt-d
-    /// (DualSPHysics' Δx/√d) or h.
-    #[arg(long, default_value = "dx")]
-    pub filter_width: String,
+    /// Filter width Δ of the turbulence model: dx (the particle spacing, the default),
+    /// dx-sqrt-d (DualSPHysics' Δx/√d) or h.
+    #[arg(long)]
+    pub filter_width: Option<String>,
     /// Mixing length L_m of the mixing-length model (default C_s Δ with C_s = 0.1).
     #[arg(long, allow_negative_numbers = true)]
     pub mixing_length: Option<f64>,
@@ -211,14 +234,14 @@ pub struct RunArgs {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Number of snapshots and diagnostics rows over the run.
-    #[arg(long, default_value_t = 20)]
+    #[arg(long, default_value_t = 20, allow_negative_numbers = true, value_parser = count)]
     pub outputs: u64,
     /// Diagnostics rows per snapshot (rows between snapshots, for histories finer than the
     /// snapshots: 3D snapshots are large).
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, allow_negative_numbers = true, value_parser = count)]
     pub rows_per_output: u64,
     /// Worker threads (default: all cores).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, value_parser = threads)]
     pub threads: Option<usize>,
     /// Continue from a snapshot written by an earlier run: its settings are the run's (an
     /// option that contradicts one is an error).
@@ -232,7 +255,7 @@ pub struct RunArgs {
     #[arg(long)]
     pub quiet: bool,
     /// Stop after this many steps (for benchmarks and tests).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, value_parser = count)]
     pub max_steps: Option<u64>,
     /// Neighbour skin, as a fraction of h: neighbour lists reach this much farther than the
     /// support and are kept until a particle has moved half of it (0: rebuilt every step).

@@ -46,6 +46,11 @@ pub fn run(args: &FtleArgs) -> Result<(), String> {
 /// The FTLE field between the snapshots of `args.dir` nearest to `--from` and `--to`.
 pub fn ftle(args: &FtleArgs) -> Result<FtleSummary, String> {
     let kernel: KernelKind = args.kernel.parse().map_err(|e: sph_runtime::SphError| e.to_string())?;
+    for (option, t) in [("--from", args.from), ("--to", args.to)] {
+        if !t.is_finite() {
+            return Err(format!("{option} {t}: must be a finite time"));
+        }
+    }
     let snapshots = snapshots(&args.dir)?;
     let from = nearest(&snapshots, args.from)?;
     let to = nearest(&snapshots, args.to)?;

@@ -82,6 +82,7 @@ fn spectrum_of<const D: usize, K: Kernel<D>>(
     let (particles, info) = read_snapshot::<D>(file).map_err(|e| e.to_string())?;
     let set = particles.get(&args.set).map_err(|e| e.to_string())?;
     let (lo, hi) = box_of(set, args)?;
+    grid_fits::<D>(args.grid)?;
     let bounded = crate::driver::domain::stored(set).is_some_and(|d| d.periodic_axes().contains(&false));
     let field = ParticleField::from_set(set, &args.property).map_err(|e| e.to_string())?;
     eprintln!("interpolating {} particles onto {}^{D} nodes ({}) ...", field.len(), args.grid, method.name());
@@ -172,6 +173,22 @@ fn one_period<const D: usize, K: Kernel<D>>(
     Ok(gridded)
 }
 
+/// Refuses a grid whose field and transform would not fit in the memory the machine has.
+fn grid_fits<const D: usize>(grid: usize) -> Result<(), String> {
+    // The gridded field (D components), its complex transform and the shell sums: about
+    // 4 D complex values per node.
+    let nodes = (grid as f64).powi(D as i32);
+    let bytes = nodes * 4.0 * D as f64 * 16.0;
+    match crate::driver::memory::available() {
+        Some(available) if bytes > available => Err(format!(
+            "--grid {grid}: {grid}^{D} nodes need about {:.3} GB, more than the {:.3} GB of memory available",
+            bytes / 1e9,
+            available / 1e9
+        )),
+        _ => Ok(()),
+    }
+}
+
 fn parse_method(name: &str) -> Result<Method, String> {
     Method::ALL.into_iter().find(|m| m.name() == name).ok_or_else(|| {
         let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
@@ -212,6 +229,27 @@ fn box_of<const D: usize>(
     };
     let lo = from(args.lo, set.constant("domain_lo"), "lo")?;
     let hi = from(args.hi, set.constant("domain_hi"), "hi")?;
+    let x = set.vector("x").map_err(|e| e.to_string())?;
+    for axis in 0..D {
+        let (a, b) = (lo[axis], hi[axis]);
+        if !(a.is_finite() && b.is_finite() && b > a && (b - a).is_finite()) {
+            return Err(format!(
+                "--lo {a:e} --hi {b:e}: the box must be of finite size, its upper corner above the lower"
+            ));
+        }
+        // A box far larger than the particles' extent is a grid of empty nodes (and a cell
+        // list too large to allocate), not their spectrum.
+        let (min, max) =
+            x.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(m, n), p| (m.min(p[axis]), n.max(p[axis])));
+        if max >= min && b - a > 10.0 * (max - min).max(f64::MIN_POSITIVE) {
+            return Err(format!(
+                "--lo {a:e} --hi {b:e}: the box is {:e} across on axis {axis}, the particles {:e}: a periodic box is about \
+                 the extent of its particles",
+                b - a,
+                max - min
+            ));
+        }
+    }
     Ok((lo, hi))
 }
 

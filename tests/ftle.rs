@@ -41,6 +41,10 @@ fn forward_and_backward_ftle_of_the_taylor_green_vortex() {
         unreachable!()
     };
     assert_eq!(sph::ftle::ftle(&args).unwrap_err(), "no snapshot at t = 0.05: the snapshots are at t = 0, 0.1, 0.2");
+    let Command::Ftle(args) = command(&format!("sph ftle {} --from nan --to 0.2", dir.path().display())) else {
+        unreachable!()
+    };
+    assert_eq!(sph::ftle::ftle(&args).unwrap_err(), "--from NaN: must be a finite time");
     let Command::Ftle(args) = command("sph ftle /no/such/run --from 0 --to 1") else { unreachable!() };
     assert!(sph::ftle::ftle(&args).unwrap_err().starts_with("/no/such/run: cannot read it:"));
 }

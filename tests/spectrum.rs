@@ -37,6 +37,14 @@ fn the_taylor_green_vortex_has_its_energy_in_the_first_shell() {
         }
         assert!(std::path::Path::new(&s.png).is_file());
     }
+    // A grid beyond the machine's memory, and a box far beyond the particles, are refused
+    // before anything is allocated.
+    let err = spectrum_of(&format!("sph spectrum {} --grid 100000", dir.path().display())).unwrap_err();
+    assert!(err.starts_with("--grid 100000: 100000^2 nodes need about"), "{err}");
+    let err = spectrum_of(&format!("sph spectrum {} --lo -1e308 --hi 1e308", dir.path().display())).unwrap_err();
+    assert_eq!(err, "--lo -1e308 --hi 1e308: the box must be of finite size, its upper corner above the lower");
+    let err = spectrum_of(&format!("sph spectrum {} --lo -1e6 --hi 1e6", dir.path().display())).unwrap_err();
+    assert!(err.contains("a periodic box is about the extent of its particles"), "{err}");
 }
 
 #[test]

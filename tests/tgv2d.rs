@@ -172,7 +172,47 @@ fn bad_arguments_are_one_line_errors() {
             "sph run tgv2d --integrator leapfrog",
             "unknown integrator `leapfrog`: the integrators are euler, pec, epec, rk2, rk4, verlet",
         ),
+        ("sph run tgv2d --max-steps 0", "--max-steps 0: at least one step (leave the option out to run to --tf)"),
+        (
+            "sph run tgv2d --gradient-correction",
+            "--gradient-correction is a setting of a turbulence model, and the run has none: give --turbulence MODEL \
+             (`sph run CASE --help` lists them)",
+        ),
+        (
+            "sph run tgv2d --filter-width bogus",
+            "--filter-width is a setting of a turbulence model, and the run has none: give --turbulence MODEL \
+             (`sph run CASE --help` lists them)",
+        ),
+        (
+            "sph run tgv2d --mixing-length 0.1",
+            "--mixing-length is a setting of a turbulence model, and the run has none: give --turbulence MODEL \
+             (`sph run CASE --help` lists them)",
+        ),
+        (
+            "sph run tgv2d --scheme delta-les --filter-width h",
+            "--filter-width: the scheme `delta-les` has its own length, l = 2h",
+        ),
+        (
+            "sph run tgv2d --scheme edac --turbulence delta-les --filter-width h",
+            "--filter-width h: δ-LES-SPH's terms have their own length, l = 2h",
+        ),
     ];
+    // Values clap refuses: its message, with what the option takes.
+    for (line, message) in [
+        (
+            "sph run tgv2d --outputs -1",
+            "invalid value '-1' for '--outputs <OUTPUTS>': must be a whole number ≥ 0, not `-1`",
+        ),
+        (
+            "sph run tgv2d --max-steps -5",
+            "invalid value '-5' for '--max-steps <MAX_STEPS>': must be a whole number ≥ 0",
+        ),
+        ("sph run tgv2d --threads 0", "invalid value '0' for '--threads <THREADS>': at least one thread is needed"),
+        ("sph run tgv2d --threads -2", "invalid value '-2' for '--threads <THREADS>': must be a whole number ≥ 1"),
+    ] {
+        let err = simulate(line).unwrap_err();
+        assert!(err.contains(message), "{line}: {err}");
+    }
     let names: Vec<&str> = sph::cases::ALL.iter().map(|c| c.name).collect();
     let unknown = format!("unknown case `tgv4d`: the cases are {}", names.join(", "));
     assert_eq!(simulate("sph run tgv4d").unwrap_err(), unknown);

@@ -126,6 +126,9 @@ impl Settings {
         if self.rows_per_output == 0 {
             return Err("--rows-per-output 0: every snapshot has its diagnostics row, so at least 1".into());
         }
+        if self.max_steps == Some(0) {
+            return Err("--max-steps 0: at least one step (leave the option out to run to --tf)".into());
+        }
         if self.rows().is_none() {
             return Err(format!(
                 "--outputs {} with --rows-per-output {}: more than {MAX_ROWS} diagnostics rows",

@@ -129,6 +129,9 @@ fn case_values(case: &CaseEntry, matches: &ArgMatches) -> Result<Values, String>
 
 fn launch_of(args: &RunArgs) -> Result<Launch, String> {
     let scheme: SchemeName = args.scheme.parse()?;
+    if matches!(scheme, SchemeName::DeltaLes | SchemeName::LesSph) && args.filter_width.is_some() {
+        return Err(format!("--filter-width: the scheme `{scheme}` has its own length, l = 2h"));
+    }
     let kernel = args.kernel.parse().map_err(|e: sph_runtime::SphError| e.to_string())?;
     let integrator = match &args.integrator {
         Some(name) => name.parse()?,
@@ -167,11 +170,28 @@ fn launch_of(args: &RunArgs) -> Result<Launch, String> {
 /// The turbulence model of the arguments, `None` for `--turbulence none`.
 fn turbulence(args: &RunArgs) -> Result<Option<Turbulence>, String> {
     if args.turbulence == "none" {
+        // A model's setting without the model would be ignored: the run would not be the one
+        // asked for.
+        let given = [
+            (args.filter_width.is_some(), "--filter-width"),
+            (args.mixing_length.is_some(), "--mixing-length"),
+            (args.gradient_correction, "--gradient-correction"),
+        ];
+        if let Some((_, option)) = given.iter().find(|(given, _)| *given) {
+            return Err(format!(
+                "{option} is a setting of a turbulence model, and the run has none: give --turbulence MODEL (`sph run CASE --help` lists them)"
+            ));
+        }
         return Ok(None);
     }
     let model: TurbulenceModel = args.turbulence.parse()?;
     let mut turbulence = Turbulence::new(model);
-    turbulence.filter_width = args.filter_width.parse()?;
+    if let Some(width) = &args.filter_width {
+        if model == TurbulenceModel::DeltaLes {
+            return Err(format!("--filter-width {width}: δ-LES-SPH's terms have their own length, l = 2h"));
+        }
+        turbulence.filter_width = width.parse()?;
+    }
     turbulence.corrected_gradient = args.gradient_correction;
     if let Some(length) = args.mixing_length {
         if model != TurbulenceModel::MixingLength {

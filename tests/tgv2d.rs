@@ -4,7 +4,7 @@ mod common;
 
 use std::path::Path;
 
-use common::last_snapshot;
+use common::{last_snapshot, snapshot_at};
 use sph::run::simulate_line as simulate;
 use sph_runtime::io::read_snapshot;
 
@@ -45,13 +45,7 @@ fn a_restarted_run_without_a_skin_ends_bit_identical_too() {
     let whole = tempfile::tempdir().unwrap();
     let base = "sph run tgv2d --scheme edac --nx 16 --re 100 --tf 0.02 --outputs 2 --skin 0";
     simulate(&format!("{base} --out {}", whole.path().display())).unwrap();
-    let middle = std::fs::read_dir(whole.path())
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .find(|p| {
-            p.extension().is_some_and(|e| e == "hdf5") && (read_snapshot::<2>(p).unwrap().1.t - 0.01).abs() < 1e-9
-        })
-        .unwrap();
+    let middle = snapshot_at(whole.path(), 0.01);
     let resumed = tempfile::tempdir().unwrap();
     simulate(&format!("{base} --out {} --restart {}", resumed.path().display(), middle.display())).unwrap();
     let (a, _) = read_snapshot::<2>(last_snapshot(whole.path())).unwrap();
@@ -68,13 +62,7 @@ fn a_restart_takes_its_settings_from_the_snapshot_and_refuses_others() {
     let whole = tempfile::tempdir().unwrap();
     let base = "sph run tgv2d --scheme edac --nx 16 --re 100 --tf 0.02 --outputs 2 --kernel wendland-c2";
     simulate(&format!("{base} --out {}", whole.path().display())).unwrap();
-    let middle = std::fs::read_dir(whole.path())
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .find(|p| {
-            p.extension().is_some_and(|e| e == "hdf5") && (read_snapshot::<2>(p).unwrap().1.t - 0.01).abs() < 1e-9
-        })
-        .unwrap();
+    let middle = snapshot_at(whole.path(), 0.01);
     let settings = sph_runtime::io::read_run_settings(&middle).unwrap().unwrap();
     for (name, value) in [("case", "tgv2d"), ("nx", "16"), ("re", "100"), ("scheme", "edac"), ("integrator", "pec")] {
         assert!(settings.contains(&(name.into(), value.into())), "{name} = {value} in {settings:?}");

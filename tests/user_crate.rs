@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::last_snapshot;
+use common::{last_snapshot, snapshot_at};
 use schemes::{FluidParameters, Model, SchemeName};
 use sph::cases::tgv2d::TaylorGreen2d;
 use sph::driver::{Outcome, Settings, run};
@@ -67,13 +67,7 @@ fn an_outside_term_in_a_built_in_scheme_runs_and_restarts_bit_identical() {
     let without = wcsph_with(0.0, &plain_settings);
     assert_ne!(with.summary["l1_pressure_error"], without.summary["l1_pressure_error"]);
 
-    let middle = std::fs::read_dir(whole.path())
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .find(|p| {
-            p.extension().is_some_and(|e| e == "hdf5") && (read_snapshot::<2>(p).unwrap().1.t - 0.01).abs() < 1e-9
-        })
-        .unwrap();
+    let middle = snapshot_at(whole.path(), 0.01);
     let resumed = tempfile::tempdir().unwrap();
     settings.out = Some(resumed.path().into());
     settings.restart = Some(middle);

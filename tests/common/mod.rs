@@ -18,3 +18,12 @@ pub fn snapshots(dir: &Path) -> Vec<PathBuf> {
 pub fn last_snapshot(dir: &Path) -> PathBuf {
     snapshots(dir).pop().unwrap()
 }
+
+/// The snapshot of a run directory at time `t` (to 1e-9).
+#[allow(dead_code)] // not every test file looks for one time
+pub fn snapshot_at(dir: &Path, t: f64) -> PathBuf {
+    snapshots(dir)
+        .into_iter()
+        .find(|p| (sph_runtime::io::read_layout(p).unwrap().1.t - t).abs() < 1e-9)
+        .unwrap_or_else(|| panic!("no snapshot at t = {t} in {}", dir.display()))
+}

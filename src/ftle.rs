@@ -181,19 +181,7 @@ fn by_id<const D: usize>(file: &Path, set: &str) -> Result<ParticleSet<D>, Strin
 
 /// Every snapshot of a run directory with its time.
 fn snapshots(dir: &Path) -> Result<Vec<(PathBuf, f64)>, String> {
-    let entries = fs::read_dir(dir).map_err(|e| format!("{}: cannot read it: {e}", dir.display()))?;
-    let mut found = Vec::new();
-    for path in entries.filter_map(|e| e.ok().map(|e| e.path())) {
-        if path.extension().is_some_and(|e| e == "hdf5")
-            && !path.file_name().is_some_and(|n| n.to_string_lossy().starts_with("ftle_"))
-        {
-            let (_, info) = read_layout(&path).map_err(|e| e.to_string())?;
-            found.push((path, info.t));
-        }
-    }
-    if found.is_empty() {
-        return Err(format!("{}: no snapshot (*.hdf5) in this directory", dir.display()));
-    }
+    let mut found: Vec<(PathBuf, f64)> = crate::snapshots::of_run(dir)?.into_iter().map(|s| (s.path, s.t)).collect();
     found.sort_by(|a, b| a.1.total_cmp(&b.1));
     Ok(found)
 }

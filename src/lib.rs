@@ -9,6 +9,7 @@ pub mod driver;
 pub mod ftle;
 pub mod plot;
 pub mod run;
+pub mod snapshots;
 pub mod spectrum;
 pub mod study;
 

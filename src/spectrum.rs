@@ -196,20 +196,14 @@ fn parse_method(name: &str) -> Result<Method, String> {
     })
 }
 
-/// A snapshot file, or the one with the largest step count in a directory.
+/// A snapshot file, or the one with the largest step count of the run in a directory
+/// ([`snapshots::of_run`](crate::snapshots::of_run): the snapshots of one run only).
 pub fn snapshot_of(path: &Path) -> Result<PathBuf, String> {
     if path.is_file() {
         return Ok(path.to_path_buf());
     }
-    let entries = fs::read_dir(path).map_err(|e| format!("{}: cannot read it: {e}", path.display()))?;
-    let count = |p: &Path| -> Option<u64> { p.file_stem()?.to_str()?.rsplit('_').next()?.parse().ok() };
-    entries
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|e| e == "hdf5"))
-        .filter_map(|p| Some((count(&p)?, p)))
-        .max()
-        .map(|(_, p)| p)
-        .ok_or_else(|| format!("{}: no snapshot (*_N.hdf5) in this directory", path.display()))
+    let last = crate::snapshots::of_run(path)?.pop().expect("of_run finds at least one");
+    Ok(last.path)
 }
 
 /// The periodic box: `--lo`/`--hi` if given, else the domain the run stored with the set.

@@ -47,6 +47,42 @@ fn the_taylor_green_vortex_has_its_energy_in_the_first_shell() {
     assert!(err.contains("a periodic box is about the extent of its particles"), "{err}");
 }
 
+/// A directory with the snapshots of two runs (one copied in by hand) is refused by the
+/// analysis commands, naming the files and a setting that differs; a file of it still works.
+#[test]
+fn the_snapshots_of_two_runs_are_not_mixed() {
+    let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    for (dir, nx) in [(&a, 16), (&b, 20)] {
+        sph::run::simulate_line(&format!(
+            "sph run tgv2d --scheme edac --nx {nx} --tf 0.02 --outputs 2 --out {}",
+            dir.path().display()
+        ))
+        .unwrap();
+    }
+    let stray = a.path().join("tgv2d_99.hdf5");
+    std::fs::copy(b.path().join("tgv2d_0.hdf5"), &stray).unwrap();
+    let err = spectrum_of(&format!("sph spectrum {} --grid 16", a.path().display())).unwrap_err();
+    assert_eq!(
+        err,
+        format!(
+            "{} holds the snapshots of more than one run ({} and {} differ in nx: 16 against 20): give one snapshot \
+             file, or keep each run in its own --out",
+            a.path().display(),
+            a.path().join("tgv2d_0.hdf5").display(),
+            stray.display()
+        )
+    );
+    let Command::Ftle(args) =
+        Cli::try_parse_from(format!("sph ftle {} --from 0 --to 0.02", a.path().display()).split_whitespace())
+            .unwrap()
+            .command
+    else {
+        unreachable!()
+    };
+    assert_eq!(sph::ftle::ftle(&args).unwrap_err(), err);
+    assert!(spectrum_of(&format!("sph spectrum {} --grid 16", stray.display())).is_ok());
+}
+
 #[test]
 fn bad_input_is_a_one_line_error() {
     let err = spectrum_of("sph spectrum /no/such/dir").unwrap_err();

@@ -228,3 +228,33 @@ fn a_blow_up_names_step_time_set_and_property_and_keeps_the_last_snapshot() {
     assert!(Path::new(last).is_file(), "{last}");
     read_snapshot::<2>(last).unwrap();
 }
+
+/// SIGTERM (what a batch system sends at the end of a job's time) stops a run as Ctrl-C does:
+/// a last snapshot, the summary marked `stopped_early`, an error line naming the snapshot.
+#[test]
+fn sigterm_stops_a_run_with_its_last_snapshot_and_summary() {
+    let dir = tempfile::tempdir().unwrap();
+    let child = std::process::Command::new(env!("CARGO_BIN_EXE_sph"))
+        .args(["run", "tgv2d", "--scheme", "edac", "--nx", "24", "--tf", "1000", "--outputs", "100000", "--quiet"])
+        .arg("--out")
+        .arg(dir.path())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Running: the snapshot at t = 0 and the first ones after it are written.
+    let started = std::time::Instant::now();
+    while common::snapshots(dir.path()).len() < 3 {
+        assert!(started.elapsed().as_secs() < 120, "the run wrote no snapshots");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let killed = std::process::Command::new("kill").args(["-TERM", &child.id().to_string()]).status().unwrap();
+    assert!(killed.success());
+    let output = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(!output.status.success(), "a stopped run is not a finished one");
+    assert!(stderr.contains("error: stopped at t = ") && stderr.contains("the last snapshot is"), "{stderr}");
+    let summary = std::fs::read_to_string(dir.path().join("summary.json")).unwrap();
+    assert!(summary.contains("\"stopped_early\": true"), "{summary}");
+    assert!(!dir.path().join(".sph-run.lock").exists(), "the claim ends with the run");
+}

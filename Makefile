@@ -17,6 +17,6 @@ demo: setup
 # built (so they keep compiling) but not run; run them with `cargo bench`. The schemes crate
 # has no unit tests, and a test build of it would compile every scheme a second time.
 test: setup
-	cargo test --workspace --exclude schemes --release --lib --bins --tests
-	cargo test --workspace --release --doc
-	cargo build --workspace --release --benches
+	cargo test --workspace --exclude schemes --profile ci --lib --bins --tests
+	cargo test --workspace --profile ci --doc
+	cargo build --workspace --profile ci --benches

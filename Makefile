@@ -9,11 +9,12 @@ setup:
 	@bash scripts/setup.sh $(SYSTEM_PACKAGES)
 
 # The 2D Taylor-Green vortex with EDAC at PySPH's settings: snapshots (HDF5 + XDMF),
-# diagnostics.csv, summary.json and tgv2d.png in out/tgv2d.
+# diagnostics.csv, summary.json and tgv2d.png in out/tgv2d (a second `make demo` replaces
+# the first's files).
 demo: setup
-	cargo run --release -- run tgv2d --scheme edac --nx 50 --re 100 --tf 2 --out out/tgv2d
+	cargo run --release -- run tgv2d --scheme edac --nx 50 --re 100 --tf 2 --out out/tgv2d --overwrite
 
-# Release mode: the physics tests run real simulations at small resolution. Benchmarks are
+# Optimised (the `ci` profile of Cargo.toml): the physics tests run real simulations at small resolution. Benchmarks are
 # built (so they keep compiling) but not run; run them with `cargo bench`. The schemes crate
 # has no unit tests, and a test build of it would compile every scheme a second time.
 test: setup

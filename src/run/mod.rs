@@ -111,9 +111,6 @@ pub fn parse(args: &[String]) -> Result<Request, ParseError> {
     let run = RunArgs::from_arg_matches(&matches).map_err(ParseError::Clap)?;
     let values = case_values(case, &matches).map_err(ParseError::Invalid)?;
     let mut launch = launch_of(&run).map_err(ParseError::Invalid)?;
-    if run.threads == Some(0) {
-        return Err(ParseError::Invalid("--threads 0: at least one thread is needed".into()));
-    }
     launch.settings.record = restart::record(case, &matches, launch.settings.integrator.name());
     Ok(Request { case, values, launch, threads: run.threads })
 }

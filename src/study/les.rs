@@ -29,7 +29,7 @@ use crate::case::History;
 use crate::cases::dissipation::vorticity_points;
 use crate::cli::{LesStudyArgs, SpectrumArgs};
 use crate::plot::{self, Chart, FieldTile, Mark, Series};
-use crate::run::{parse, simulate};
+use crate::run::{Request, parse, simulate};
 
 /// The cases the study runs.
 const CASES: [&str; 2] = ["forced-tgv2d", "shear-layer"];
@@ -173,14 +173,14 @@ pub fn run(args: &LesStudyArgs) -> Result<(), String> {
         for entry in &entries {
             let dir = args.out.join("runs").join(flow.tag()).join(entry.name());
             let words = command(args, flow, entry, &dir);
-            parse(&words).map_err(|e| format!("{}, {}: {e}", flow.title(), entry.name()))?;
-            jobs.push((f, *entry, dir, words));
+            let request = parse(&words).map_err(|e| format!("{}, {}: {e}", flow.title(), entry.name()))?;
+            jobs.push((f, *entry, dir, words, request));
         }
     }
     let mut runs = Vec::new();
-    for (k, (flow, entry, dir, words)) in jobs.into_iter().enumerate() {
+    for (k, (flow, entry, dir, words, request)) in jobs.into_iter().enumerate() {
         let title = format!("[{}/{}] {}, {}", k + 1, flows.len() * entries.len(), flows[flow].title(), entry.name());
-        let outcome = one_run(&flows[flow], &dir, &words, &title, args.nx as usize);
+        let outcome = one_run(&flows[flow], &dir, (&words, &request), &title, args.nx as usize);
         if let Err(e) = &outcome {
             eprintln!("{title}: failed: {e}");
         }
@@ -257,8 +257,15 @@ fn record_path(dir: &Path) -> PathBuf {
     dir.join("study-record.json")
 }
 
-/// Runs `sph run WORDS` into `dir`, or reads back the run its record says was this command.
-fn one_run(flow: &Flow, dir: &Path, words: &[String], title: &str, nx: usize) -> Result<Measured, String> {
+/// Runs `sph run WORDS` (parsed: `request`) into `dir`, or reads back the run its record says
+/// was this command.
+fn one_run(
+    flow: &Flow,
+    dir: &Path,
+    (words, request): (&[String], &Request),
+    title: &str,
+    nx: usize,
+) -> Result<Measured, String> {
     let line = format!("sph run {}", words.join(" "));
     let recorded = fs::read_to_string(record_path(dir))
         .ok()
@@ -276,8 +283,7 @@ fn one_run(flow: &Flow, dir: &Path, words: &[String], title: &str, nx: usize) ->
                 fs::remove_dir_all(dir).map_err(|e| format!("cannot clear {}: {e}", dir.display()))?;
             }
             eprintln!("{title} ...");
-            let request = parse(words).map_err(|e| e.to_string())?;
-            let record = match simulate(&request) {
+            let record = match simulate(request) {
                 Ok(outcome) => serde_json::json!({
                     "command": line,
                     "summary": serde_json::from_str::<serde_json::Value>(&outcome.summary.to_json()).expect("JSON"),

@@ -140,7 +140,7 @@ fn ftle_of<const D: usize, K: Kernel<D>>(
     let mut out = Particles::new();
     out.add(field).map_err(err)?;
     let hdf5 = out_dir.join(format!("{stem}.hdf5"));
-    write_snapshot(&hdf5, &out, &SolverInfo { t: from.1, dt: to.1 - from.1, count: 0 }).map_err(err)?;
+    write_snapshot(&hdf5, &out, &SolverInfo { t: from.1, dt: to.1 - from.1, count: 0, rebuilds: 0 }).map_err(err)?;
     let png = out_dir.join(format!("{stem}.png"));
     let points: Vec<(f64, f64, f64)> = x0.iter().zip(&values).map(|(x, v)| (x[0], x[1.min(D - 1)], *v)).collect();
     plot::scalar_field(

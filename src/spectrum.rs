@@ -12,6 +12,7 @@ use sph_runtime::analysis::grid::Grid;
 use sph_runtime::analysis::interpolate::{Method, ParticleField, interpolate};
 use sph_runtime::analysis::spectrum::{EnergySpectrum, energy_spectrum, kernel_wavenumber};
 use sph_runtime::io::{read_layout, read_snapshot};
+use sph_runtime::solver::first_non_finite;
 use sph_runtime::{Kernel, KernelKind, Vector, with_kernel};
 
 use crate::cli::SpectrumArgs;
@@ -81,6 +82,16 @@ fn spectrum_of<const D: usize, K: Kernel<D>>(
 ) -> Result<SpectrumSummary, String> {
     let (particles, info) = read_snapshot::<D>(file).map_err(|e| e.to_string())?;
     let set = particles.get(&args.set).map_err(|e| e.to_string())?;
+    for property in ["x", args.property.as_str()] {
+        if let Some((particle, value)) = set.data(property).ok().and_then(first_non_finite) {
+            return Err(format!(
+                "{}: property `{property}` of set `{}` is {value} at particle {particle}: the snapshot is of a run \
+                 that blew up; take an earlier one",
+                file.display(),
+                set.name()
+            ));
+        }
+    }
     let (lo, hi) = box_of(set, args)?;
     grid_fits::<D>(args.grid)?;
     let bounded = crate::driver::domain::stored(set).is_some_and(|d| d.periodic_axes().contains(&false));

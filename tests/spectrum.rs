@@ -81,6 +81,19 @@ fn the_snapshots_of_two_runs_are_not_mixed() {
     };
     assert_eq!(sph::ftle::ftle(&args).unwrap_err(), err);
     assert!(spectrum_of(&format!("sph spectrum {} --grid 16", stray.display())).is_ok());
+    // A snapshot with a NaN velocity (of a run that blew up) is refused, naming it.
+    let (mut particles, info) = sph_runtime::io::read_snapshot::<2>(&stray).unwrap();
+    particles.get_mut("fluid").unwrap().vector_mut("v").unwrap()[3].x = f64::NAN;
+    let blown = b.path().join("blown_7.hdf5");
+    sph_runtime::io::write_snapshot(&blown, &particles, &info).unwrap();
+    assert_eq!(
+        spectrum_of(&format!("sph spectrum {} --grid 16", blown.display())).unwrap_err(),
+        format!(
+            "{}: property `v` of set `fluid` is NaN at particle 3: the snapshot is of a run that blew up; take an \
+             earlier one",
+            blown.display()
+        )
+    );
 }
 
 #[test]

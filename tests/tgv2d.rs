@@ -12,46 +12,47 @@ use sph_runtime::io::read_snapshot;
 fn a_restarted_run_ends_bit_identical_to_an_uninterrupted_one() {
     let whole = tempfile::tempdir().unwrap();
     let base = "sph run tgv2d --scheme wcsph --nx 16 --re 100 --tf 0.02 --outputs 2";
-    simulate(&format!("{base} --out {}", whole.path().display())).unwrap();
-    // The snapshot at t = 0.01, half way.
-    let mut files: Vec<_> = std::fs::read_dir(whole.path())
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "hdf5"))
-        .collect();
-    files.sort();
-    let (_, info) = read_snapshot::<2>(&files[1]).unwrap();
-    let middle = files
-        .iter()
-        .find(|f| read_snapshot::<2>(f).unwrap().1.t > 0.0 && read_snapshot::<2>(f).unwrap().1.t < 0.015)
-        .unwrap();
-    let _ = info;
+    let uninterrupted = simulate(&format!("{base} --out {}", whole.path().display())).unwrap();
+    let middle = snapshot_at(whole.path(), 0.01);
     let resumed = tempfile::tempdir().unwrap();
     let summary =
         simulate(&format!("{base} --out {} --restart {}", resumed.path().display(), middle.display())).unwrap();
     let (a, info_a) = read_snapshot::<2>(last_snapshot(whole.path())).unwrap();
     let (b, info_b) = read_snapshot::<2>(last_snapshot(resumed.path())).unwrap();
+    // The time, the step and the rebuilds counted over the whole run.
     assert_eq!(info_a, info_b);
     assert!(a == b, "the restarted run differs from the uninterrupted one");
+    assert_eq!((summary.steps, summary.rebuilds), (uninterrupted.steps, uninterrupted.rebuilds));
     // With the default neighbour skin the lists are kept over several steps, so the restart
     // took up lists built before the snapshot (from `x_nnps`) and not only fresh ones.
-    let steps = info_b.count - read_snapshot::<2>(middle).unwrap().1.count;
-    assert!(summary.rebuilds < steps, "{} rebuilds in {steps} steps", summary.rebuilds);
+    let before = read_snapshot::<2>(&middle).unwrap().1;
+    let steps = info_b.count - before.count;
+    assert!(summary.rebuilds - before.rebuilds < steps, "{} rebuilds in {steps} steps", summary.rebuilds);
     assert!(a.get("fluid").unwrap().has("x_nnps"));
 }
 
+/// Without a skin, and restarted in place: the run's directory ends as the uninterrupted
+/// run's, its XDMF series listing every snapshot.
 #[test]
 fn a_restarted_run_without_a_skin_ends_bit_identical_too() {
     let whole = tempfile::tempdir().unwrap();
-    let base = "sph run tgv2d --scheme edac --nx 16 --re 100 --tf 0.02 --outputs 2 --skin 0";
-    simulate(&format!("{base} --out {}", whole.path().display())).unwrap();
-    let middle = snapshot_at(whole.path(), 0.01);
-    let resumed = tempfile::tempdir().unwrap();
-    simulate(&format!("{base} --out {} --restart {}", resumed.path().display(), middle.display())).unwrap();
+    let base = "sph run tgv2d --scheme edac --nx 16 --re 100 --skin 0";
+    simulate(&format!("{base} --tf 0.02 --outputs 2 --out {}", whole.path().display())).unwrap();
+    let parts = tempfile::tempdir().unwrap();
+    simulate(&format!("{base} --tf 0.01 --outputs 1 --out {}", parts.path().display())).unwrap();
+    let middle = snapshot_at(parts.path(), 0.01);
+    let restart = format!("--restart {} --tf 0.02 --outputs 2", middle.display());
+    simulate(&format!("sph run tgv2d {restart} --out {}", parts.path().display())).unwrap();
     let (a, _) = read_snapshot::<2>(last_snapshot(whole.path())).unwrap();
-    let (b, _) = read_snapshot::<2>(last_snapshot(resumed.path())).unwrap();
+    let (b, _) = read_snapshot::<2>(last_snapshot(parts.path())).unwrap();
     assert!(a == b, "the restarted run differs from the uninterrupted one");
     assert!(!a.get("fluid").unwrap().has("x_nnps"));
+    let series = |dir: &Path| {
+        let xdmf = std::fs::read_to_string(dir.join("tgv2d.xdmf")).unwrap();
+        xdmf.lines().filter(|l| l.contains("<Time ")).map(str::trim).map(String::from).collect::<Vec<_>>()
+    };
+    assert_eq!(series(parts.path()).len(), 3);
+    assert_eq!(series(parts.path()), series(whole.path()));
 }
 
 /// A restart is the run it continues: the options left out come from the snapshot (here the
@@ -143,6 +144,8 @@ fn bad_arguments_are_one_line_errors() {
         ("sph run tgv2d --nx 1", "--nx 1: the resolution must be at least 2 particles per side"),
         ("sph run tgv2d --re -100", "--re -100: must be a positive number"),
         ("sph run tgv2d --tf 0", "--tf 0: must be a positive number"),
+        ("sph run tgv2d --hdx 1e300", "--hdx 1e300: the smoothing length h / Δx must be in [0.5, 4)"),
+        ("sph run tgv3d --hdx 0.1", "--hdx 0.1: the smoothing length h / Δx must be in [0.5, 4)"),
         (
             "sph run tgv2d --kernel spline",
             "kernel: unknown kernel `spline`; the kernels are: cubic, quintic, wendland-c2, wendland-c4, wendland-c6, gaussian",
@@ -209,16 +212,24 @@ fn bad_arguments_are_one_line_errors() {
         assert_eq!(err, message, "{line}");
         assert!(!err.contains('\n'));
     }
+    // A run refused after its --out was made leaves no directory behind.
+    let parent = tempfile::tempdir().unwrap();
+    let out = parent.path().join("new/run");
+    let err = simulate(&format!("sph run tgv2d --nx 100000 --out {}", out.display())).unwrap_err();
+    assert!(err.contains("more than the") && err.ends_with("lower the resolution"), "{err}");
+    assert!(!parent.path().join("new").exists(), "the refused run left its directory");
     let err = simulate("sph run tgv2d --out /proc/no-such-dir/out").unwrap_err();
     assert!(err.starts_with("--out /proc/no-such-dir/out: cannot write there:"), "{err}");
 }
 
+/// A time step a few times the stable one: the kinetic energy grows (warned), then the run
+/// blows up, naming the step, the time, the set and the last good snapshot, and leaving a
+/// summary marked failed.
 #[test]
-fn a_blow_up_names_step_time_set_and_property_and_keeps_the_last_snapshot() {
+fn a_blow_up_is_warned_of_names_where_it_happened_and_keeps_the_last_snapshot_and_a_summary() {
     let dir = tempfile::tempdir().unwrap();
-    // A time step fifty times the stable one: the run blows up within a few steps.
     let err = simulate(&format!(
-        "sph run tgv2d --scheme wcsph --nx 16 --tf 5 --dt 0.05 --outputs 100 --out {}",
+        "sph run tgv2d --scheme wcsph --nx 16 --tf 3 --dt 0.006 --outputs 30 --out {}",
         dir.path().display()
     ))
     .unwrap_err();
@@ -227,6 +238,49 @@ fn a_blow_up_names_step_time_set_and_property_and_keeps_the_last_snapshot() {
     let last = err.split("the last good snapshot is ").nth(1).expect("names the last snapshot");
     assert!(Path::new(last).is_file(), "{last}");
     read_snapshot::<2>(last).unwrap();
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["failed"].as_str(), Some(err.as_str()));
+    assert_eq!(summary["stopped_early"], true);
+    let warnings: Vec<&str> = summary["warnings"].as_array().unwrap().iter().map(|w| w.as_str().unwrap()).collect();
+    assert!(
+        warnings.iter().any(|w| w.starts_with("the kinetic energy grew to ") && w.contains("nothing puts energy")),
+        "{warnings:?}"
+    );
+    assert!(warnings.iter().any(|w| w.contains("a weakly compressible fluid is not nearly incompressible")));
+}
+
+/// A file system of 300 kB (a tmpfs, which needs root to mount; skipped with a message
+/// otherwise) takes the first snapshots of an nx 16 run and then is full: the run stops with one
+/// line that says so and names the last good snapshot, which reads back.
+#[test]
+fn a_full_disk_is_one_line_naming_the_last_good_snapshot() {
+    let mount = tempfile::tempdir().unwrap();
+    let mounted = std::process::Command::new("mount")
+        .args(["-t", "tmpfs", "-o", "size=300k", "tmpfs"])
+        .arg(mount.path())
+        .stderr(std::process::Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if !mounted {
+        eprintln!("skipped: cannot mount a small tmpfs here (needs root), so no full disk to write to");
+        return;
+    }
+    struct Unmount<'a>(&'a Path);
+    impl Drop for Unmount<'_> {
+        fn drop(&mut self) {
+            let _ = std::process::Command::new("umount").arg(self.0).status();
+        }
+    }
+    let _unmount = Unmount(mount.path());
+    let out = mount.path().join("run");
+    let err =
+        simulate(&format!("sph run tgv2d --nx 16 --tf 1 --outputs 20 --quiet --out {}", out.display())).unwrap_err();
+    assert!(!err.contains('\n'), "{err}");
+    assert!(err.contains("the disk is full (no space left on device)"), "{err}");
+    let last = err.split("the last good snapshot is ").nth(1).expect("names the last snapshot");
+    read_snapshot::<2>(last).unwrap();
+    assert!(!out.join(".sph-run.lock").exists());
 }
 
 /// SIGTERM (what a batch system sends at the end of a job's time) stops a run as Ctrl-C does:

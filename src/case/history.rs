@@ -80,7 +80,8 @@ impl History {
 
     /// Writes [`History::to_csv`] to `path`.
     pub fn write(&self, path: &Path) -> Result<(), String> {
-        fs::write(path, self.to_csv()).map_err(|e| format!("cannot write {}: {e}", path.display()))
+        fs::write(path, self.to_csv())
+            .map_err(|e| format!("cannot write {}: {}", path.display(), sph_runtime::io::write_failure(&e)))
     }
 
     /// The rows of the CSV file at `path` up to time `t`, when its header is this history's:

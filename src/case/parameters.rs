@@ -46,6 +46,17 @@ pub struct Parameter {
 }
 
 impl Parameter {
+    /// `--hdx`, the smoothing length h / Δx, with its default: the neighbours of a particle
+    /// grow as its D-th power, so it is held to what SPH uses.
+    pub const fn smoothing_ratio(default: &'static str) -> Self {
+        Parameter::new(
+            "hdx",
+            "h / Δx",
+            default,
+            Rule::Within { lo: 0.5, hi: 4.0, what: "the smoothing length h / Δx must be" },
+        )
+    }
+
     /// A parameter with a default.
     pub const fn new(name: &'static str, help: &'static str, default: &'static str, rule: Rule) -> Self {
         Parameter { name, help, default: Some(default), rule }

@@ -34,7 +34,7 @@ pub const PARAMETERS: [Parameter; 4] = [
         Rule::AtLeast { min: 4, what: "the resolution must be at least 4 particles per side" },
     ),
     Parameter::new("re", "Reynolds number U L / ν", "100", Rule::Positive),
-    Parameter::new("hdx", "h / Δx", "1", Rule::Positive),
+    Parameter::smoothing_ratio("1"),
     Parameter::optional("c0", "Sound speed c0 (default 10 √(8/3) U, ten times the largest speed)", Rule::Positive),
 ];
 

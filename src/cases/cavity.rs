@@ -32,7 +32,7 @@ pub const PARAMETERS: [Parameter; 4] = [
         "100",
         Rule::Positive,
     ),
-    Parameter::new("hdx", "h / Δx", "1", Rule::Positive),
+    Parameter::smoothing_ratio("1"),
     Parameter::optional("c0", "Sound speed c0 (default 10 U)", Rule::Positive),
 ];
 

@@ -38,7 +38,7 @@ pub const PARAMETERS: [Parameter; 5] = [
         Rule::AtLeast { min: 4, what: "the column needs at least 4 particles across" },
     ),
     Parameter::optional("re", "Reynolds number √(g a) a / ν (default: inviscid, ν = 0)", Rule::Positive),
-    Parameter::new("hdx", "h / Δx", "1.3", Rule::Positive),
+    Parameter::smoothing_ratio("1.3"),
     Parameter::optional("c0", "Sound speed c0 (default 10 √(2g·2a))", Rule::Positive),
     super::artificial_viscosity("0.1"),
 ];

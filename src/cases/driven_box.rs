@@ -53,7 +53,7 @@ pub const PARAMETERS: [Parameter; 9] = [
     ),
     Parameter::new("period", "Period P of the path's x (y goes twice as fast)", "5", Rule::Positive),
     Parameter::new("ramp", "Time over which the cylinder starts", "0.5", Rule::Positive),
-    Parameter::new("hdx", "h / Δx", "1", Rule::Positive),
+    Parameter::smoothing_ratio("1"),
     Parameter::optional("c0", "Sound speed c0 (default 10 U)", Rule::Positive),
     super::artificial_viscosity("0.02"),
 ];

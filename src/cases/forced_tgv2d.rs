@@ -48,7 +48,7 @@ pub const PARAMETERS: [Parameter; 4] = [
         Rule::AtLeast { min: 16, what: "the forcing's four cells per side need at least 16 particles per side" },
     ),
     Parameter::new("re", "Reynolds number U L / ν (Antuono et al.: 1e4, 1e5, 1e6)", "1e4", Rule::Positive),
-    Parameter::new("hdx", "h / Δx", "1", Rule::Positive),
+    Parameter::smoothing_ratio("1"),
     Parameter::optional("c0", "Sound speed c0 (default 10 U)", Rule::Positive),
 ];
 

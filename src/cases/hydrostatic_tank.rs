@@ -33,7 +33,7 @@ pub const PARAMETERS: [Parameter; 5] = [
         Rule::AtLeast { min: 4, what: "the column needs at least 4 particles over its depth" },
     ),
     Parameter::new("re", "Reynolds number √(gH) H / ν", "100", Rule::Positive),
-    Parameter::new("hdx", "h / Δx", "1.2", Rule::Positive),
+    Parameter::smoothing_ratio("1.2"),
     Parameter::optional("c0", "Sound speed c0 (default 10 √(gH))", Rule::Positive),
     super::artificial_viscosity("0.24"),
 ];

@@ -53,7 +53,7 @@ pub const PARAMETERS: [Parameter; 6] = [
     ),
     Parameter::new("k0", "Shell of the Passot-Pouquet spectrum's peak", "4", Rule::Positive),
     Parameter::new("seed", "Seed of the random phases and directions", "1", Rule::Natural),
-    Parameter::new("hdx", "h / Δx", "1", Rule::Positive),
+    Parameter::smoothing_ratio("1"),
     Parameter::optional("c0", "Sound speed c0 (default 10 max|u| of the initial field)", Rule::Positive),
 ];
 

@@ -26,7 +26,7 @@ pub const PARAMETERS: [Parameter; 4] = [
         Rule::AtLeast { min: 4, what: "the channel needs at least 4 particles across" },
     ),
     Parameter::new("re", "Reynolds number U L / ν of the steady flow", "10", Rule::Positive),
-    Parameter::new("hdx", "h / Δx", "1", Rule::Positive),
+    Parameter::smoothing_ratio("1"),
     Parameter::optional("c0", "Sound speed c0 (default 10 U)", Rule::Positive),
 ];
 

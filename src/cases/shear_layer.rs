@@ -55,7 +55,7 @@ pub const PARAMETERS: [Parameter; 6] = [
         "0.05",
         Rule::Within { lo: 0.0, hi: 1.0, what: "the perturbation δ is a fraction of U" },
     ),
-    Parameter::new("hdx", "h / Δx", "1", Rule::Positive),
+    Parameter::smoothing_ratio("1"),
     Parameter::optional("c0", "Sound speed c0 (default 10 U)", Rule::Positive),
 ];
 

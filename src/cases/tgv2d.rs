@@ -26,7 +26,7 @@ pub const PARAMETERS: [Parameter; 6] = [
         Rule::AtLeast { min: 2, what: "the resolution must be at least 2 particles per side" },
     ),
     Parameter::new("re", "Reynolds number U L / ν", "100", Rule::Positive),
-    Parameter::new("hdx", "h / Δx", "1", Rule::Positive),
+    Parameter::smoothing_ratio("1"),
     Parameter::optional("c0", "Sound speed c0 (default 10 U)", Rule::Positive),
     Parameter::new(
         "perturb",

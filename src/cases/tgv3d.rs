@@ -39,7 +39,7 @@ pub const PARAMETERS: [Parameter; 4] = [
         Rule::AtLeast { min: 8, what: "the box needs at least 8 particles per side" },
     ),
     Parameter::new("re", "Reynolds number U L / ν (the DNS is at 1600)", "1600", Rule::Positive),
-    Parameter::new("hdx", "h / Δx", "1", Rule::Positive),
+    Parameter::smoothing_ratio("1"),
     Parameter::optional("c0", "Sound speed c0 (default 10 U)", Rule::Positive),
 ];
 

@@ -76,8 +76,8 @@ fn run_files(dir: &Path) -> Result<Vec<PathBuf>, String> {
     Ok(files)
 }
 
-/// True when `a` and `b` are one directory.
-fn same_dir(a: &Path, b: &Path) -> bool {
+/// True when `a` and `b` name one directory (an empty `a` is the current one).
+pub(crate) fn same_dir(a: &Path, b: &Path) -> bool {
     let a = if a.as_os_str().is_empty() { Path::new(".") } else { a };
     match (a.canonicalize(), b.canonicalize()) {
         (Ok(a), Ok(b)) => a == b,

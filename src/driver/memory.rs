@@ -42,6 +42,10 @@ impl Estimate {
     /// Fails, giving the estimate, when the run needs more than `available` bytes.
     pub fn check(&self, available: Option<f64>, what: &str) -> Result<(), String> {
         match available {
+            _ if !self.bytes().is_finite() => Err(format!(
+                "{what} needs more memory than any machine has ({:.3e} particles): lower the resolution",
+                self.particles
+            )),
             Some(available) if self.bytes() > available => Err(format!(
                 "{what} needs about {} ({:.3e} particles at {:.0} bytes each), more than the {} of memory \
                  available: lower the resolution",

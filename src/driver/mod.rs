@@ -25,6 +25,7 @@ pub mod memory;
 mod output;
 mod progress;
 mod summary;
+mod watch;
 
 pub use summary::{PartTime, Summary};
 
@@ -44,6 +45,7 @@ use sph_runtime::{KernelKind, ParticleSet};
 use crate::case::{Case, Finished, Fluid, History};
 use output::Output;
 use progress::Progress;
+use watch::Watch;
 
 /// The most diagnostics rows a run writes (each row is a line of `diagnostics.csv`).
 pub const MAX_ROWS: u64 = 10_000_000;
@@ -203,6 +205,37 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
     settings: &Settings,
     build: impl FnOnce(&FluidParameters) -> Scheme<D>,
 ) -> Result<Outcome, String> {
+    // A run that fails before writing anything leaves no directory it made.
+    let made = settings.out.as_deref().and_then(first_missing);
+    let outcome = run_in(case, settings, build);
+    if let (Err(_), Some(made)) = (&outcome, made) {
+        remove_empty(&made);
+    }
+    outcome
+}
+
+/// The outermost directory of `dir` (itself or an ancestor) that does not exist yet.
+fn first_missing(dir: &Path) -> Option<PathBuf> {
+    dir.ancestors().take_while(|a| !a.as_os_str().is_empty() && !a.exists()).last().map(Path::to_path_buf)
+}
+
+/// Removes `dir` if it holds nothing but empty directories.
+fn remove_empty(dir: &Path) {
+    if let Ok(entries) = fs::read_dir(dir) {
+        for entry in entries.flatten() {
+            if entry.path().is_dir() {
+                remove_empty(&entry.path());
+            }
+        }
+    }
+    let _ = fs::remove_dir(dir);
+}
+
+fn run_in<const D: usize, C: Case<D> + ?Sized>(
+    case: &C,
+    settings: &Settings,
+    build: impl FnOnce(&FluidParameters) -> Scheme<D>,
+) -> Result<Outcome, String> {
     settings.check()?;
     // Held to the end of the run, on every path out of this function.
     let _claim = settings
@@ -224,10 +257,19 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
     }
     // A property an equation writes and nothing reads is most often a misspelt name: the
     // model ran and did nothing. Said on every run, and kept in the summary.
-    let warnings: Vec<String> = scheme.unread_properties(READ_BY_THE_DRIVER).iter().map(ToString::to_string).collect();
+    let mut warnings: Vec<String> =
+        scheme.unread_properties(READ_BY_THE_DRIVER).iter().map(ToString::to_string).collect();
     for warning in &warnings {
         eprintln!("warning: {warning}");
     }
+    let moving_bodies = !case.motions().is_empty();
+    // A density the scheme integrates (continuity) is the fluid's; a summed one counts
+    // particles, and its bounds say nothing of the compressibility.
+    let density_integrated = scheme
+        .integrator
+        .variables()
+        .iter()
+        .any(|v| v.set == fluid.set && v.state == sph_runtime::particles::names::DENSITY);
     let domain = case.domain().map_err(err)?;
     let empty = History::new(LEADING.iter().chain(&case.columns()).chain(&TRAILING).copied());
     let (mut particles, start, mut history) = match &settings.restart {
@@ -244,7 +286,7 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
             for set in particles.sets_mut() {
                 domain::store(set, &domain);
             }
-            (particles, SolverInfo { t: 0.0, dt: 0.0, count: 0 }, empty)
+            (particles, SolverInfo { t: 0.0, dt: 0.0, count: 0, rebuilds: 0 }, empty)
         }
     };
     scheme.add_properties(&mut particles).map_err(err)?;
@@ -275,14 +317,26 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
             solver.time()
         ));
     }
+    let mut watch = Watch::new(&fluid, &solver.system, moving_bodies, density_integrated);
+    // A restart is watched against the start of its run.
+    if let Some(first) = history.rows().first() {
+        watch.started_with(first[1]);
+    }
     let mut output = Output::new(settings.out.clone(), case.name(), settings.record.clone());
+    if let Some(file) = &settings.restart {
+        output = output.continuing(file, &start)?;
+    }
     // The diagnostics rows; every `rows_per_output`-th is also a snapshot.
     let rows = settings.rows().expect("validated");
     let mut stations: Vec<f64> = case.times().into_iter().filter(|t| t.is_finite() && *t > 0.0 && *t < tf).collect();
     stations.sort_by(f64::total_cmp);
     let eps = 1e-9 * tf;
-    let measure = |solver: &Solver<D>, history: &mut History| -> Result<(), String> {
+    let mut measure = |solver: &Solver<D>, history: &mut History| -> Result<(), String> {
         let row = diagnostics(case, &solver.system, &fluid.set, solver.time()).map_err(err)?;
+        for warning in watch.look(&solver.system, &fluid.set, row[0], solver.count(), solver.time()) {
+            eprintln!("warning: {warning}");
+            warnings.push(warning);
+        }
         history.push(solver.time(), &row);
         Ok(())
     };
@@ -296,6 +350,7 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
     let started = Instant::now();
     let first_step = solver.count();
     let mut stopped_early = false;
+    let mut failure = None;
     let mut output_time = Duration::ZERO;
     while solver.time() < tf - eps {
         let row = next_row(solver.time() + eps, tf, rows);
@@ -305,7 +360,9 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
         let next = station.unwrap_or(regular);
         if let Err(e) = solver.step(next - solver.time()) {
             let last = output.last_snapshot().map(|f| format!("; the last good snapshot is {f}")).unwrap_or_default();
-            return Err(format!("{e}{last}"));
+            failure = Some(format!("{e}{last}"));
+            stopped_early = true;
+            break;
         }
         progress.update(solver.time(), solver.count());
         let at_row = (solver.time() - next).abs() <= eps;
@@ -332,12 +389,13 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
     let wall_seconds = started.elapsed().as_secs_f64();
     let steps = solver.count() - first_step;
     if history.is_empty() {
-        return Err("no output was written".into());
+        return Err(failure.unwrap_or_else(|| "no output was written".into()));
     }
     let title = settings.title.clone().unwrap_or_else(|| scheme_name.clone());
     let finished =
         Finished { system: &solver.system, history: &history, t: solver.time(), scheme: &title, dir: output.dir() };
-    let compared = case.report(&finished)?;
+    // A failed run's particles are not a result to compare: its summary has the last good row.
+    let compared = if failure.is_none() { case.report(&finished)? } else { Vec::new() };
     let last = history.rows().last().expect("not empty");
     let results =
         history.columns().iter().zip(last).skip(1).filter(|(name, _)| !case.columns().contains(&name.as_str()));
@@ -360,10 +418,11 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
         wall_seconds,
         ms_per_step: 1e3 * wall_seconds / steps.max(1) as f64,
         skin: settings.skin,
-        rebuilds: solver.system.rebuilds(),
+        rebuilds: output.rebuilds(solver.system.rebuilds()),
         results,
         warnings,
         stopped_early,
+        failed: failure.clone(),
         seconds_by_part: solver
             .timings()
             .parts()
@@ -379,7 +438,10 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
     };
     if let Some(dir) = output.dir() {
         fs::write(dir.join("summary.json"), summary.to_json() + "\n")
-            .map_err(|e| format!("cannot write summary.json: {e}"))?;
+            .map_err(|e| format!("cannot write summary.json: {}", sph_runtime::io::write_failure(&e)))?;
+    }
+    if let Some(failure) = failure {
+        return Err(failure);
     }
     if stopped_early && stop.load(Ordering::SeqCst) {
         let last = output.last_snapshot().unwrap_or_default();

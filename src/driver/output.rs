@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use sph_runtime::io::{
-    SolverInfo, XdmfSnapshot, snapshot_file_name, write_snapshot_of_run, write_xdmf, write_xdmf_series,
+    SolverInfo, XdmfSnapshot, read_layout, snapshot_file_name, write_snapshot_of_run, write_xdmf, write_xdmf_series,
 };
 use sph_runtime::solver::Solver;
 
@@ -19,13 +19,37 @@ pub struct Output {
     last: Option<String>,
     /// The run's settings, in every snapshot.
     record: Vec<(String, String)>,
+    /// The neighbour-search rebuilds before this part of the run (of the run a restart continues).
+    rebuilds_before: u64,
 }
 
 impl Output {
     /// Files named after the case `name` in `dir`, the snapshots carrying the run's settings
     /// `record`; nothing is written without a directory.
     pub fn new(dir: Option<PathBuf>, name: &str, record: Vec<(String, String)>) -> Self {
-        Output { dir, name: name.into(), series: Vec::new(), last: None, record }
+        Output { dir, name: name.into(), series: Vec::new(), last: None, record, rebuilds_before: 0 }
+    }
+
+    /// The files of a run that continues from `snapshot`, at `start`: its counters go on from the
+    /// snapshot's, and when the run writes where the snapshot is (a restart in place), the XDMF
+    /// series starts with the run's snapshots up to that one.
+    pub fn continuing(mut self, snapshot: &Path, start: &SolverInfo) -> Result<Self, String> {
+        self.rebuilds_before = start.rebuilds;
+        self.last = Some(snapshot.display().to_string());
+        let Some(dir) = &self.dir else { return Ok(self) };
+        if super::directory::same_dir(snapshot.parent().unwrap_or(Path::new("")), dir) {
+            for earlier in crate::snapshots::of_run(dir)?.into_iter().filter(|s| s.count <= start.count) {
+                let (layout, info) = read_layout(&earlier.path).map_err(|e| e.to_string())?;
+                let name = earlier.path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+                self.series.push(XdmfSnapshot { h5_file: name, layout, t: info.t });
+            }
+        }
+        Ok(self)
+    }
+
+    /// The neighbour-search rebuilds of the whole run, given those of this part.
+    pub fn rebuilds(&self, of_this_part: u64) -> u64 {
+        self.rebuilds_before + of_this_part
     }
 
     /// The directory, if the run writes files.
@@ -38,11 +62,24 @@ impl Output {
         self.last.as_deref()
     }
 
-    /// A snapshot of the solver now, its XDMF file, the series and the diagnostics so far.
+    /// A snapshot of the solver now, its XDMF file, the series and the diagnostics so far; a
+    /// failure (a full disk) names the last good snapshot.
     pub fn write<const D: usize>(&mut self, solver: &Solver<D>, history: &History) -> Result<(), String> {
+        self.write_files(solver, history).map_err(|e| match &self.last {
+            Some(last) => format!("{e}; the last good snapshot is {last}"),
+            None => format!("{e}; no snapshot was written"),
+        })
+    }
+
+    fn write_files<const D: usize>(&mut self, solver: &Solver<D>, history: &History) -> Result<(), String> {
         let Some(dir) = &self.dir else { return Ok(()) };
         let err = |e: sph_runtime::SphError| e.to_string();
-        let info = SolverInfo { t: solver.time(), dt: solver.dt(), count: solver.count() };
+        let info = SolverInfo {
+            t: solver.time(),
+            dt: solver.dt(),
+            count: solver.count(),
+            rebuilds: self.rebuilds_before + solver.system.rebuilds(),
+        };
         let particles = solver.system.particles();
         let name = snapshot_file_name(&self.name, info.count);
         let file = dir.join(&name);

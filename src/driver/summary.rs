@@ -45,10 +45,14 @@ pub struct Summary {
     pub rebuilds: u64,
     /// The results by name: the last diagnostics, then the case's comparison.
     pub results: Vec<(String, f64)>,
-    /// What the scheme's check found suspicious (a property written and read by nothing).
+    /// What looked wrong: a property written and read by nothing (the scheme's check), kinetic
+    /// energy growing where nothing puts energy in, a density off its bounds (the run's watch).
     pub warnings: Vec<String>,
-    /// True when the run stopped before the final time (`--max-steps`, Ctrl-C).
+    /// True when the run stopped before the final time (`--max-steps`, Ctrl-C, a failure).
     pub stopped_early: bool,
+    /// Why the run failed (a blow-up, a non-finite value), naming the last good snapshot;
+    /// `None` for a run that did not fail. Its results are then the last good diagnostics.
+    pub failed: Option<String>,
     /// Where the wall time went: each stage, the neighbour search, the integrator, the
     /// checks and the output, in seconds and as a share of `wall_seconds`.
     pub seconds_by_part: Vec<PartTime>,
@@ -137,6 +141,7 @@ impl serde::Serialize for Summary {
         }
         map.serialize_entry("warnings", &self.warnings)?;
         map.serialize_entry("stopped_early", &self.stopped_early)?;
+        map.serialize_entry("failed", &self.failed)?;
         map.serialize_entry("seconds_by_part", &self.seconds_by_part)?;
         map.end()
     }

@@ -9,10 +9,17 @@ use crate::particles::{ParticleSet, Particles, PropertyKind, Tag, names};
 
 /// Root group of the solver state (`t`, `dt`, `count` as attributes).
 pub(crate) const SOLVER_DATA: &str = "solver_data";
+/// Attribute of `solver_data` besides PySPH's `t`, `dt`, `count`: the neighbour-search
+/// rebuilds since t = 0.
+pub(crate) const REBUILDS: &str = "rebuilds";
 /// Root group of the particle sets.
 pub(crate) const PARTICLES: &str = "particles";
 /// Group of a set's per-particle datasets.
 pub(crate) const ARRAYS: &str = "arrays";
+/// Group of a set's vectors stored by components in [`ARRAYS`] (the position and the velocity),
+/// again as `len × D` datasets: what XDMF readers take as geometry and vectors without a
+/// `JOIN` function, which ParaView's Xdmf3 readers cannot read.
+pub(crate) const XDMF_VECTORS: &str = "xdmf";
 /// Group of a set's constants.
 pub(crate) const CONSTANTS: &str = "constants";
 

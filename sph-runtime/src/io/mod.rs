@@ -15,7 +15,7 @@
 //! ```text
 //! /                                   attrs format = "sph-runtime snapshot",
 //! │                                         format_version = 1, dimension = D
-//! ├── solver_data                     attrs t (f64), dt (f64), count (int64)
+//! ├── solver_data                     attrs t (f64), dt (f64), count (int64), rebuilds (int64)
 //! └── particles                       attr  set_names (the sets, in order)
 //!     └── <set>                       attrs property_names, property_kinds (in order)
 //!         ├── arrays
@@ -27,6 +27,8 @@
 //!         │   ├── tag                 int32: 0 real (PySPH's Local), 2 boundary (PySPH's Ghost)
 //!         │   ├── pid                 int32: 0 (PySPH's processor id; a serial run)
 //!         │   └── gid                 uint32: the particle's index in the set at this snapshot
+//!         ├── xdmf
+//!         │   └── x, v                the position and the velocity again, len × D datasets
 //!         └── constants
 //!             └── <constant>          f64, as many values as the constant has
 //! ```
@@ -54,6 +56,12 @@
 //!   are ours; PySPH's loader does not look at them. They restore the set order, the property
 //!   order and kinds (PySPH's layout alone cannot tell a 2-vector from two scalars) and the
 //!   dimension, which is checked: a 3D file read as 2D is an error that says so.
+//! - `xdmf` holds the vectors that `arrays` splits into components once more, as `len × D`
+//!   datasets: the geometry and velocity of the XDMF files, which ParaView's Xdmf3 readers can
+//!   only read that way (a `JOIN` of components crashes them). PySPH's loader reads `arrays`
+//!   and `constants` only; our reader reads `arrays`. It costs 2D of the set's columns.
+//! - `rebuilds` in `solver_data` is ours: the neighbour-search rebuilds since t = 0, so that a
+//!   restarted run's summary counts the whole run; a file without it reads as 0.
 //! - PySPH's `load()` picks its reader by the file's extension: name snapshots `*.hdf5`
 //!   ([`snapshot_file_name`] gives PySPH's `<name>_<count>.hdf5`), not `*.h5`.
 //! - PySPH also gives every dataset an attribute `data = "None"`; its loader ignores it, and
@@ -90,6 +98,9 @@ pub struct SolverInfo {
     pub dt: f64,
     /// Number of steps taken.
     pub count: u64,
+    /// Rebuilds of the neighbour search since t = 0, so that a restarted run counts the whole
+    /// run (an attribute of `solver_data` beside PySPH's; 0 when a file does not say).
+    pub rebuilds: u64,
 }
 
 /// PySPH's name for the snapshot of step `count` of run `name`: `<name>_<count>.hdf5`, the
@@ -123,15 +134,53 @@ impl FileContext {
         SphError::Io { file: self.file.clone(), action: self.action.into(), reason: reason.into() }
     }
 
-    /// Maps an HDF5 result to an error that says what was being done.
+    /// Maps an HDF5 result to an error that says what was being done, in one line.
     pub(crate) fn h5<T>(&self, what: impl FnOnce() -> String, r: hdf5::Result<T>) -> crate::Result<T> {
-        r.map_err(|e| self.err(format!("{}: {e}", what())))
+        r.map_err(|e| self.err(format!("{}: {}", what(), plain_reason(&e.to_string()))))
+    }
+}
+
+/// What a failed write of the standard library comes to for a user: a full disk, an exceeded
+/// quota or file-size limit in the words used for the HDF5 library's messages of those.
+pub fn write_failure(e: &std::io::Error) -> String {
+    match e.raw_os_error() {
+        Some(28) => plain_reason("errno = 28,"),
+        Some(122) => plain_reason("errno = 122,"),
+        Some(27) => plain_reason("errno = 27,"),
+        _ => e.to_string(),
+    }
+}
+
+/// What an HDF5 library message comes to for a user: a full disk, an exceeded quota or file
+/// size limit said as such (HDF5 reports them deep in its call chain, with the C library's
+/// errno); any other message's first line.
+fn plain_reason(message: &str) -> String {
+    let said = |errno: u32, text: &str| message.contains(&format!("errno = {errno},")) || message.contains(text);
+    if said(28, "No space left on device") {
+        "the disk is full (no space left on device)".into()
+    } else if said(122, "Disk quota exceeded") {
+        "the disk quota is exceeded".into()
+    } else if said(27, "File too large") {
+        "the file would pass the largest file this process may write (`ulimit -f`) or the file system holds".into()
+    } else {
+        message.lines().next().unwrap_or_default().trim().to_string()
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_full_disk_is_said_in_one_line() {
+        let hdf5 = "H5FD__sec2_write(): file write failed: time = Mon Dec 21 2026\n, filename = 'a.partial', \
+                    errno = 28, error message = 'No space left on device', buf = 0x1";
+        assert_eq!(plain_reason(hdf5), "the disk is full (no space left on device)");
+        assert!(plain_reason("errno = 27, error message = 'File too large'").contains("ulimit -f"));
+        assert_eq!(plain_reason("unable to create file\nmore"), "unable to create file");
+        let full = std::io::Error::from_raw_os_error(28);
+        assert_eq!(write_failure(&full), "the disk is full (no space left on device)");
+    }
 
     #[test]
     fn snapshot_names_follow_pysph() {

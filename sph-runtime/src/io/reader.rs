@@ -159,11 +159,14 @@ impl<'a> Reader<'a> {
         let g = self.group(&self.file, layout::SOLVER_DATA)?;
         let at = layout::SOLVER_DATA;
         let count: i64 = self.attr_scalar(&g, at, "count")?;
+        let rebuilds: i64 =
+            if self.has_attr(&g, layout::REBUILDS)? { self.attr_scalar(&g, at, layout::REBUILDS)? } else { 0 };
         Ok(SolverInfo {
             t: self.attr_scalar(&g, at, "t")?,
             dt: self.attr_scalar(&g, at, "dt")?,
             count: u64::try_from(count)
                 .map_err(|_| self.cx.err(format!("attribute `count` of `{at}` is negative ({count})")))?,
+            rebuilds: u64::try_from(rebuilds).unwrap_or(0),
         })
     }
 

@@ -25,6 +25,7 @@ fn round_trip<const D: usize>() {
     assert_eq!(back_info.t.to_bits(), info().t.to_bits());
     assert_eq!(back_info.dt.to_bits(), info().dt.to_bits());
     assert_eq!(back_info.count, info().count);
+    assert_eq!(back_info.rebuilds, info().rebuilds);
     assert!(!dir.path().join("run_7.hdf5.partial").exists(), "the partial file is renamed");
 }
 
@@ -93,7 +94,7 @@ fn a_restarted_run_continues_bit_identically() {
         step(&mut first, dt);
         t += dt;
     }
-    let snapshot = SolverInfo { t, dt, count: 4 };
+    let snapshot = SolverInfo { t, dt, count: 4, rebuilds: 3 };
     write_snapshot(&path, &first, &snapshot).unwrap();
     drop(first);
     let (mut restarted, at) = read_snapshot::<3>(&path).unwrap();
@@ -141,7 +142,15 @@ fn the_file_has_pysph_layout() {
     let fluid = f.group("particles/fluid").unwrap();
     let mut children = fluid.member_names().unwrap();
     children.sort();
-    assert_eq!(children, ["arrays", "constants"]);
+    // PySPH's two groups, and the position and velocity again as len × 3, for XDMF readers.
+    assert_eq!(children, ["arrays", "constants", "xdmf"]);
+    let copies = fluid.group("xdmf").unwrap();
+    assert_eq!(copies.member_names().unwrap(), ["v", "x"]);
+    let x = copies.dataset("x").unwrap();
+    assert_eq!(x.shape(), [fluid.group("arrays").unwrap().dataset("x").unwrap().size(), 3]);
+    let z: Vec<f64> = fluid.group("arrays").unwrap().dataset("z").unwrap().read_raw().unwrap();
+    let rows: Vec<f64> = x.read_raw().unwrap();
+    assert!(z.iter().zip(rows.chunks(3)).all(|(z, row)| z.to_bits() == row[2].to_bits()));
 
     let arrays = fluid.group("arrays").unwrap();
     let mut datasets = arrays.member_names().unwrap();
@@ -357,7 +366,7 @@ fn write_sample_files() {
     fs::create_dir_all(&dir).unwrap();
     let mut series = Vec::new();
     for (count, t) in [(0u64, 0.0), (10, 0.5)] {
-        let info = SolverInfo { t, dt: 0.05, count };
+        let info = SolverInfo { t, dt: 0.05, count, rebuilds: 0 };
         let name3 = crate::io::snapshot_file_name("sample3d", count);
         let p3 = sample::<3>();
         write_snapshot(dir.join(&name3), &p3, &info).unwrap();

@@ -49,7 +49,7 @@ pub(crate) fn sample<const D: usize>() -> Particles<D> {
 
 /// Solver state with values that do not survive a lossy round trip.
 pub(crate) fn info() -> SolverInfo {
-    SolverInfo { t: 0.1 + 0.2, dt: 1.0 / 3.0e4, count: 1 << 40 }
+    SolverInfo { t: 0.1 + 0.2, dt: 1.0 / 3.0e4, count: 1 << 40, rebuilds: 7 }
 }
 
 /// Panics unless both particle collections hold the same bits.

@@ -81,6 +81,12 @@ fn write_file<const D: usize>(
         let count = i64::try_from(info.count)
             .map_err(|_| cx.err(format!("step count {} does not fit an int64", info.count)))?;
         w.attr_scalar(&solver, layout::SOLVER_DATA, "count", count)?;
+        w.attr_scalar(
+            &solver,
+            layout::SOLVER_DATA,
+            layout::REBUILDS,
+            i64::try_from(info.rebuilds).unwrap_or(i64::MAX),
+        )?;
 
         let all = w.group(&file, layout::PARTICLES)?;
         let set_names: Vec<&str> = particles.sets().iter().map(|s| s.name()).collect();
@@ -141,6 +147,17 @@ impl Writer<'_> {
         let gids: Vec<u32> = (0..len).collect();
         self.pysph_array(&arrays, &arrays_at, layout::GID, "unsigned int", 1, u32::MAX, &gids)?;
 
+        let vectors_at = format!("{at}/{}", layout::XDMF_VECTORS);
+        let vectors = self.group(&group, &vectors_at)?;
+        for (name, kind) in set.properties() {
+            if let (Storage::Components(_), PropertyData::Vector(values)) =
+                (Storage::of(name, kind, D), set.data(name)?)
+            {
+                let flat: Vec<f64> = values.iter().flat_map(|v| v.iter().copied()).collect();
+                self.rows(&vectors, &vectors_at, name, D, &flat)?;
+            }
+        }
+
         let constants_at = format!("{at}/{}", layout::CONSTANTS);
         let constants = self.group(&group, &constants_at)?;
         for (name, values) in set.constants() {
@@ -180,6 +197,16 @@ impl Writer<'_> {
             self.cx.h5(what, ds.write_raw(values))?;
         }
         Ok(ds)
+    }
+
+    /// A two-dimensional dataset of `values.len() / width` rows of `width` values.
+    fn rows(&self, parent: &Group, at: &str, name: &str, width: usize, values: &[f64]) -> Result<()> {
+        let what = || format!("writing dataset `{at}/{name}`");
+        let ds = self.cx.h5(what, parent.new_dataset::<f64>().shape((values.len() / width, width)).create(name))?;
+        if !values.is_empty() {
+            self.cx.h5(what, ds.write_raw(values))?;
+        }
+        Ok(())
     }
 
     /// A new group (`at` is its path, for messages).

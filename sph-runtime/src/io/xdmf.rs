@@ -3,19 +3,21 @@
 //!
 //! Each particle set is one `Uniform` grid of `Polyvertex` topology (one vertex per particle)
 //! inside a spatial collection that carries the snapshot's `Time`; a series is a temporal
-//! collection of those. The geometry is built from the component datasets of the position:
-//! `X_Y_Z` in 3D (the type PySPH's own XDMF template uses); in 2D `XY` fed by `JOIN($0, $1)`
-//! of `x` and `y`, since `XY` is the two-dimensional type that both the XDMF 2 and the XDMF 3
-//! readers of ParaView define (VTK's XDMF 2 reader also takes `X_Y`; either way the reader
-//! pads z with 0). Every scalar is a `Scalar` attribute; the velocity is a `Vector` joined
-//! from `u`, `v`(, `w`); other vectors and tensors are read straight from their flat dataset,
-//! shaped `len × stride`: `Vector`, `Tensor` (`len × 9`) for a 3D tensor, and `Matrix`
-//! (`len × 2 × 2`) for a 2D one, whose nine-component `Tensor` type does not fit. Two-component
-//! vectors are padded to three by the reader. The position is the geometry and is not
-//! repeated as an attribute.
+//! collection of those. Every `DataItem` is a plain HDF5 dataset of the stated dimensions, no
+//! `Function` item: ParaView's Xdmf3 readers crash on a geometry joined with `JOIN` and skip
+//! joined vectors. The geometry is `XY` (2D) or `XYZ` (3D), types both the XDMF 2 and XDMF 3
+//! readers define, read from the `len × D` copy of the position in `particles/<set>/xdmf`;
+//! the velocity is a `Vector` read from its copy there (PySPH's per-component `x`, `y`, `u`,
+//! ... stay in `arrays`, for its loader). Every scalar is a `Scalar` attribute; other vectors
+//! and tensors are read straight from their flat dataset, shaped `len × stride`: `Vector`,
+//! `Tensor` (`len × 9`) for a 3D tensor, and `Matrix` (`len × 2 × 2`) for a 2D one, whose
+//! nine-component `Tensor` type does not fit. Two-component vectors are padded to three by the
+//! readers. The position is the geometry and is not repeated as an attribute.
 //!
-//! Checked by hand with VTK 9.7's `vtkXdmfReader` (the reader behind ParaView's "XDMF Reader"):
-//! points, every attribute's shape and values, and the time steps of a series.
+//! Checked with ParaView 5.11's `pvbatch` (Debian's `python3-paraview`): its "XDMF Reader"
+//! (XDMF 2) and both Xdmf3 readers ("Xdmf3ReaderS", "Xdmf3ReaderT") open a 2D and a 3D run's
+//! series with every time step, every attribute and the points' values equal to the HDF5's
+//! (docs/reliability.md says how).
 //!
 //! Sets with no particle are left out: a grid of no points is not valid in XDMF.
 
@@ -91,7 +93,7 @@ fn write_text(cx: &FileContext, path: &Path, text: &str) -> Result<()> {
     let partial = partial_path(path);
     fs::write(&partial, text).and_then(|()| fs::rename(&partial, path)).map_err(|e| {
         let _ = fs::remove_file(&partial);
-        cx.err(e.to_string())
+        cx.err(super::write_failure(&e))
     })
 }
 
@@ -129,18 +131,10 @@ fn set_grid(cx: &FileContext, x: &mut Xml, h5: &str, set: &SetLayout, d: usize) 
         "Topology",
         &[("TopologyType", "Polyvertex"), ("NumberOfElements", &n.to_string()), ("NodesPerElement", "1")],
     );
-    let Storage::Components(position) = Storage::of(names::POSITION, PropertyKind::Vector, d) else {
-        unreachable!("the position vector is stored by components")
-    };
-    if d == 3 {
-        x.open("Geometry", &[("GeometryType", "X_Y_Z")]);
-        for c in &position {
-            x.heavy(&[n], &src(c));
-        }
-    } else {
-        x.open("Geometry", &[("GeometryType", "XY")]);
-        x.join(n, &position.iter().map(|c| src(c)).collect::<Vec<_>>());
-    }
+    // The copies of the vectors stored by components, `len × D`.
+    let rows = |name: &str| format!("{h5}:/{}/{}/{}/{name}", layout::PARTICLES, set.name, layout::XDMF_VECTORS);
+    x.open("Geometry", &[("GeometryType", if d == 3 { "XYZ" } else { "XY" })]);
+    x.heavy(&[n, d], &rows(names::POSITION));
     x.close("Geometry");
 
     for p in &set.properties {
@@ -153,9 +147,9 @@ fn set_grid(cx: &FileContext, x: &mut Xml, h5: &str, set: &SetLayout, d: usize) 
         };
         match storage {
             Storage::Components(_) if p.name == names::POSITION => continue,
-            Storage::Components(components) => {
+            Storage::Components(_) => {
                 x.open("Attribute", &[("Name", &p.name), ("AttributeType", attribute_type), ("Center", "Node")]);
-                x.join(n, &components.iter().map(|c| src(c)).collect::<Vec<_>>());
+                x.heavy(&dims, &rows(&p.name));
             }
             Storage::Flat { dataset, .. } => {
                 x.open("Attribute", &[("Name", &p.name), ("AttributeType", attribute_type), ("Center", "Node")]);
@@ -217,23 +211,6 @@ impl Xml {
             ">",
         );
         let _ = writeln!(self.out, "{}</DataItem>", escape(source));
-    }
-
-    /// A DataItem joining `sources` (each `n` values) into `n × sources.len()`.
-    fn join(&mut self, n: usize, sources: &[String]) {
-        let args = (0..sources.len()).map(|i| format!("${i}")).collect::<Vec<_>>().join(", ");
-        self.open(
-            "DataItem",
-            &[
-                ("ItemType", "Function"),
-                ("Function", &format!("JOIN({args})")),
-                ("Dimensions", &format!("{n} {}", sources.len())),
-            ],
-        );
-        for s in sources {
-            self.heavy(&[n], s);
-        }
-        self.close("DataItem");
     }
 }
 
@@ -325,16 +302,24 @@ mod tests {
         out
     }
 
-    /// Checks that every HDF `DataItem` names a dataset of the file, holding as many values as
-    /// its `Dimensions` say; returns how many were checked.
+    /// Checks that every `DataItem` is a plain HDF one (no `Function`, which the Xdmf3 readers
+    /// cannot read) naming a dataset of the file that holds as many values as its `Dimensions`
+    /// say, in that shape for the `len × D` copies of the vectors (PySPH's strided arrays are
+    /// flat); returns how many were checked.
     fn check_heavy_data(elements: &[Element], dir: &Path) -> usize {
+        let items = elements.iter().filter(|e| e.path.ends_with("/DataItem"));
+        assert!(items.clone().all(|e| e.attrs.get("Format").map(String::as_str) == Some("HDF")));
+        assert!(elements.iter().all(|e| !e.attrs.contains_key("Function") && !e.attrs.contains_key("ItemType")));
         let mut checked = 0;
-        for e in elements.iter().filter(|e| e.attrs.get("Format").map(String::as_str) == Some("HDF")) {
+        for e in items {
             let (file, dataset) = e.text.split_once(':').expect("file:dataset");
             let f = hdf5::File::open(dir.join(file)).unwrap();
             let ds = f.dataset(dataset).unwrap_or_else(|_| panic!("{dataset} in {file}"));
-            let count: usize = e.attrs["Dimensions"].split(' ').map(|d| d.parse::<usize>().unwrap()).product();
-            assert_eq!(ds.size(), count, "{}", e.text);
+            let dims: Vec<usize> = e.attrs["Dimensions"].split(' ').map(|d| d.parse::<usize>().unwrap()).collect();
+            assert_eq!(ds.size(), dims.iter().product::<usize>(), "{}", e.text);
+            if dataset.contains("/xdmf/") {
+                assert_eq!(ds.shape(), dims, "{}", e.text);
+            }
             assert!(ds.dtype().unwrap().is::<f64>());
             assert_eq!(e.attrs["Precision"], "8");
             checked += 1;
@@ -372,7 +357,9 @@ mod tests {
         assert_eq!(topology.attrs["TopologyType"], "Polyvertex");
         assert_eq!(topology.attrs["NumberOfElements"], "7");
         let geometry = e.iter().find(|e| e.path == "Xdmf/Domain/Grid/Grid/Geometry").unwrap();
-        assert_eq!(geometry.attrs["GeometryType"], "X_Y_Z");
+        assert_eq!(geometry.attrs["GeometryType"], "XYZ");
+        let position = e.iter().find(|e| e.path == "Xdmf/Domain/Grid/Grid/Geometry/DataItem").unwrap();
+        assert!(position.text.ends_with("/particles/wall/xdmf/x"), "{}", position.text);
 
         let kinds: Vec<(&str, &str)> = e
             .iter()
@@ -390,12 +377,10 @@ mod tests {
                 ("a", "Vector")
             ]
         );
-        let v =
-            e.iter().find(|e| e.path == format!("{ATTRIBUTE}/DataItem") && e.attrs.contains_key("Function")).unwrap();
-        assert_eq!(v.attrs["Function"], "JOIN($0, $1, $2)");
+        let v = e.iter().find(|e| e.text.ends_with("/particles/fluid/xdmf/v")).unwrap();
         assert_eq!(v.attrs["Dimensions"], "7 3");
-        // 3 + 3 position components, m, rho, u v w, gradv, p, a.
-        assert_eq!(check_heavy_data(&e, dir.path()), 14);
+        // The wall's position, m, rho; the fluid's position, v, gradv, p, a.
+        assert_eq!(check_heavy_data(&e, dir.path()), 8);
         let gradv = find(&e, ATTRIBUTE, "gradv");
         assert_eq!(gradv.attrs["Center"], "Node");
     }
@@ -409,14 +394,13 @@ mod tests {
         let e = parse(&fs::read_to_string(dir.path().join("tgv_5.xdmf")).unwrap());
         let geometry = e.iter().find(|e| e.path == "Xdmf/Domain/Grid/Grid/Geometry").unwrap();
         assert_eq!(geometry.attrs["GeometryType"], "XY");
-        let join = e.iter().find(|e| e.path == "Xdmf/Domain/Grid/Grid/Geometry/DataItem").unwrap();
-        assert_eq!(join.attrs["Function"], "JOIN($0, $1)");
-        assert_eq!(join.attrs["Dimensions"], "3 2");
+        let position = e.iter().find(|e| e.path == "Xdmf/Domain/Grid/Grid/Geometry/DataItem").unwrap();
+        assert_eq!(position.attrs["Dimensions"], "3 2");
         assert_eq!(find(&e, ATTRIBUTE, "gradv").attrs["AttributeType"], "Matrix");
         let gradv_data = e.iter().find(|e| e.text.ends_with("fluid/arrays/gradv")).unwrap();
         assert_eq!(gradv_data.attrs["Dimensions"], "7 2 2");
-        // 2 + 2 position components, m, rho, u v, gradv, p, a.
-        assert_eq!(check_heavy_data(&e, dir.path()), 11);
+        // The wall's position, m, rho; the fluid's position, v, gradv, p, a.
+        assert_eq!(check_heavy_data(&e, dir.path()), 8);
     }
 
     #[test]
@@ -427,7 +411,7 @@ mod tests {
             let mut particles = sample::<3>();
             // The number of particles may change over a run.
             particles.get_mut("fluid").unwrap().add_particles(count as usize / 10);
-            let at = SolverInfo { t: count as f64 * 0.05, dt: 0.05, count };
+            let at = SolverInfo { t: count as f64 * 0.05, dt: 0.05, count, rebuilds: 0 };
             let name = crate::io::snapshot_file_name("tgv", count);
             write_snapshot(dir.path().join(&name), &particles, &at).unwrap();
             let (layout, read_at) = read_layout(dir.path().join(&name)).unwrap();
@@ -449,7 +433,7 @@ mod tests {
             .map(|e| e.attrs["NumberOfElements"].as_str())
             .collect();
         assert_eq!(sizes, ["3", "7", "3", "8", "3", "9"]);
-        assert_eq!(check_heavy_data(&e, dir.path()), 3 * 14);
+        assert_eq!(check_heavy_data(&e, dir.path()), 3 * 8);
     }
 
     #[test]

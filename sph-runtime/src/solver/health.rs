@@ -54,13 +54,7 @@ pub fn check_finite<const D: usize>(system: &System<D>, step: u64, t: f64) -> Re
             continue;
         }
         for (property, _) in set.properties() {
-            let data = set.data(property)?;
-            let bad = match data {
-                PropertyData::Scalar(v) => v.iter().position(|x| !x.is_finite()).map(|i| (i, v[i])),
-                PropertyData::Vector(v) => first_bad(v.iter().map(|x| x.as_slice())),
-                PropertyData::Tensor(v) => first_bad(v.iter().map(|x| x.as_slice())),
-            };
-            if let Some((particle, value)) = bad {
+            if let Some((particle, value)) = first_non_finite(set.data(property)?) {
                 return Err(SphError::NonFinite {
                     step,
                     t,
@@ -84,6 +78,14 @@ fn all_finite<T>(values: &[T], components: impl Fn(&T) -> &[f64]) -> bool {
     values.iter().fold(true, |ok, x| components(x).iter().fold(ok, |ok, x| ok & x.is_finite()))
 }
 
-fn first_bad<'a>(values: impl Iterator<Item = &'a [f64]>) -> Option<(usize, f64)> {
-    values.enumerate().find_map(|(i, c)| c.iter().find(|x| !x.is_finite()).map(|x| (i, *x)))
+/// The first particle of a column with a non-finite component, and that component's value.
+pub fn first_non_finite<const D: usize>(data: &PropertyData<D>) -> Option<(usize, f64)> {
+    fn first_bad<'a>(values: impl Iterator<Item = &'a [f64]>) -> Option<(usize, f64)> {
+        values.enumerate().find_map(|(i, c)| c.iter().find(|x| !x.is_finite()).map(|x| (i, *x)))
+    }
+    match data {
+        PropertyData::Scalar(v) => v.iter().position(|x| !x.is_finite()).map(|i| (i, v[i])),
+        PropertyData::Vector(v) => first_bad(v.iter().map(|x| x.as_slice())),
+        PropertyData::Tensor(v) => first_bad(v.iter().map(|x| x.as_slice())),
+    }
 }

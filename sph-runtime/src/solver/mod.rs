@@ -4,11 +4,13 @@
 mod health;
 mod motion;
 mod scheme;
+#[cfg(test)]
+mod tests;
 mod time_step;
 mod timings;
 mod unread;
 
-pub use health::{check_finite, check_motion};
+pub use health::{check_finite, check_motion, first_non_finite};
 pub use motion::{Motion, PrescribedMotion, REFERENCE_POSITION, RigidMotion, smooth_start};
 pub use scheme::Scheme;
 pub use time_step::TimeStep;
@@ -116,9 +118,15 @@ impl<const D: usize> Solver<D> {
         self.rates_ready = true;
         let dt = scheme.time_step.dt(system)?.min(max_dt);
         let (stages, integrator) = (&mut scheme.stages, &scheme.integrator);
+        let step = self.count + 1;
         let mut evaluate = |system: &mut System<D>, t: f64| -> Result<()> {
             for stage in stages.iter_mut() {
-                run_timed(stage.as_mut(), system, t, dt, timings)?;
+                // A stage that fails on a non-finite value an integrator stage made (a NaN
+                // position cannot be binned) is reported as that value, with the step.
+                run_timed(stage.as_mut(), system, t, dt, timings).map_err(|e| match check_finite(system, step, t) {
+                    Err(non_finite) => non_finite,
+                    Ok(()) => e,
+                })?;
             }
             Ok(())
         };

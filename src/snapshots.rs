@@ -6,9 +6,9 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use sph_runtime::io::{read_layout, read_run_settings};
+use sph_runtime::io::{SnapshotLayout, read_layout, read_run_settings};
 
-/// A snapshot file with its time and step count.
+/// A snapshot file with its time, step count and shape.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Snapshot {
     /// The file.
@@ -17,6 +17,8 @@ pub struct Snapshot {
     pub t: f64,
     /// Its step count.
     pub count: u64,
+    /// Its sets and properties.
+    pub layout: SnapshotLayout,
 }
 
 /// The snapshots in `dir`, by step count. An error when there is none, or when two of them
@@ -35,7 +37,7 @@ pub fn of_run(dir: &Path) -> Result<Vec<Snapshot>, String> {
         if path.extension().is_none_or(|e| e != "hdf5") || name.starts_with("ftle_") {
             continue;
         }
-        let (_, info) = read_layout(&path).map_err(|e| e.to_string())?;
+        let (layout, info) = read_layout(&path).map_err(|e| e.to_string())?;
         let settings: Option<Vec<(String, String)>> = read_run_settings(&path)
             .map_err(|e| e.to_string())?
             .map(|s| s.into_iter().filter(|(name, _)| name != "version").collect());
@@ -55,7 +57,7 @@ pub fn of_run(dir: &Path) -> Result<Vec<Snapshot>, String> {
                 }
             }
         }
-        found.push(Snapshot { path, t: info.t, count: info.count });
+        found.push(Snapshot { path, t: info.t, count: info.count, layout });
     }
     if found.is_empty() {
         return Err(format!("{}: no snapshot (*_N.hdf5) in this directory", dir.display()));

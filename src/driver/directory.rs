@@ -2,7 +2,8 @@
 //! process id, released when the run ends on any path (the claim's `Drop`); a lock whose
 //! process is gone (a run killed outright) is stale and taken over. A directory that holds
 //! another run's files is refused, unless the run continues that run (`--restart` from one of
-//! its snapshots) or `--overwrite` clears them first: the snapshots of two runs never mix.
+//! its snapshots) or `--overwrite` clears them first: the snapshots of two runs never mix. A
+//! run refused before it wrote anything removes the directories it made for `--out`.
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -92,6 +93,23 @@ fn running(pid: u32) -> bool {
         return true;
     }
     Path::new(&format!("/proc/{pid}")).exists()
+}
+
+/// The outermost directory of `dir` (itself or an ancestor) that does not exist yet.
+pub(crate) fn first_missing(dir: &Path) -> Option<PathBuf> {
+    dir.ancestors().take_while(|a| !a.as_os_str().is_empty() && !a.exists()).last().map(Path::to_path_buf)
+}
+
+/// Removes `dir` if it holds nothing but empty directories.
+pub(crate) fn remove_empty(dir: &Path) {
+    if let Ok(entries) = fs::read_dir(dir) {
+        for entry in entries.flatten() {
+            if entry.path().is_dir() {
+                remove_empty(&entry.path());
+            }
+        }
+    }
+    let _ = fs::remove_dir(dir);
 }
 
 #[cfg(test)]

@@ -206,29 +206,12 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
     build: impl FnOnce(&FluidParameters) -> Scheme<D>,
 ) -> Result<Outcome, String> {
     // A run that fails before writing anything leaves no directory it made.
-    let made = settings.out.as_deref().and_then(first_missing);
+    let made = settings.out.as_deref().and_then(directory::first_missing);
     let outcome = run_in(case, settings, build);
     if let (Err(_), Some(made)) = (&outcome, made) {
-        remove_empty(&made);
+        directory::remove_empty(&made);
     }
     outcome
-}
-
-/// The outermost directory of `dir` (itself or an ancestor) that does not exist yet.
-fn first_missing(dir: &Path) -> Option<PathBuf> {
-    dir.ancestors().take_while(|a| !a.as_os_str().is_empty() && !a.exists()).last().map(Path::to_path_buf)
-}
-
-/// Removes `dir` if it holds nothing but empty directories.
-fn remove_empty(dir: &Path) {
-    if let Ok(entries) = fs::read_dir(dir) {
-        for entry in entries.flatten() {
-            if entry.path().is_dir() {
-                remove_empty(&entry.path());
-            }
-        }
-    }
-    let _ = fs::remove_dir(dir);
 }
 
 fn run_in<const D: usize, C: Case<D> + ?Sized>(

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use sph_runtime::io::{
-    SolverInfo, XdmfSnapshot, read_layout, snapshot_file_name, write_snapshot_of_run, write_xdmf, write_xdmf_series,
+    SolverInfo, XdmfSnapshot, snapshot_file_name, write_snapshot_of_run, write_xdmf, write_xdmf_series,
 };
 use sph_runtime::solver::Solver;
 
@@ -39,9 +39,8 @@ impl Output {
         let Some(dir) = &self.dir else { return Ok(self) };
         if super::directory::same_dir(snapshot.parent().unwrap_or(Path::new("")), dir) {
             for earlier in crate::snapshots::of_run(dir)?.into_iter().filter(|s| s.count <= start.count) {
-                let (layout, info) = read_layout(&earlier.path).map_err(|e| e.to_string())?;
                 let name = earlier.path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-                self.series.push(XdmfSnapshot { h5_file: name, layout, t: info.t });
+                self.series.push(XdmfSnapshot { h5_file: name, layout: earlier.layout, t: earlier.t });
             }
         }
         Ok(self)
@@ -78,7 +77,7 @@ impl Output {
             t: solver.time(),
             dt: solver.dt(),
             count: solver.count(),
-            rebuilds: self.rebuilds_before + solver.system.rebuilds(),
+            rebuilds: self.rebuilds(solver.system.rebuilds()),
         };
         let particles = solver.system.particles();
         let name = snapshot_file_name(&self.name, info.count);

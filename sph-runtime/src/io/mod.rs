@@ -140,30 +140,31 @@ impl FileContext {
     }
 }
 
+/// The C library's errors of a write that ran out of room, said for a user: ENOSPC, EDQUOT,
+/// EFBIG.
+const OUT_OF_ROOM: [(i32, &str); 3] = [
+    (28, "the disk is full (no space left on device)"),
+    (122, "the disk quota is exceeded"),
+    (27, "the file would pass the largest file this process may write (`ulimit -f`) or the file system holds"),
+];
+
 /// What a failed write of the standard library comes to for a user: a full disk, an exceeded
-/// quota or file-size limit in the words used for the HDF5 library's messages of those.
+/// quota or file-size limit in the words used for HDF5's; any other error as it is.
 pub fn write_failure(e: &std::io::Error) -> String {
-    match e.raw_os_error() {
-        Some(28) => plain_reason("errno = 28,"),
-        Some(122) => plain_reason("errno = 122,"),
-        Some(27) => plain_reason("errno = 27,"),
-        _ => e.to_string(),
+    let errno = e.raw_os_error();
+    match OUT_OF_ROOM.iter().find(|(code, _)| Some(*code) == errno) {
+        Some((_, said)) => said.to_string(),
+        None => e.to_string(),
     }
 }
 
 /// What an HDF5 library message comes to for a user: a full disk, an exceeded quota or file
 /// size limit said as such (HDF5 reports them deep in its call chain, with the C library's
-/// errno); any other message's first line.
+/// `errno = N,`); any other message's first line.
 fn plain_reason(message: &str) -> String {
-    let said = |errno: u32, text: &str| message.contains(&format!("errno = {errno},")) || message.contains(text);
-    if said(28, "No space left on device") {
-        "the disk is full (no space left on device)".into()
-    } else if said(122, "Disk quota exceeded") {
-        "the disk quota is exceeded".into()
-    } else if said(27, "File too large") {
-        "the file would pass the largest file this process may write (`ulimit -f`) or the file system holds".into()
-    } else {
-        message.lines().next().unwrap_or_default().trim().to_string()
+    match OUT_OF_ROOM.iter().find(|(code, _)| message.contains(&format!("errno = {code},"))) {
+        Some((_, said)) => said.to_string(),
+        None => message.lines().next().unwrap_or_default().trim().to_string(),
     }
 }
 

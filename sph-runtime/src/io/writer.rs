@@ -154,7 +154,7 @@ impl Writer<'_> {
                 (Storage::of(name, kind, D), set.data(name)?)
             {
                 let flat: Vec<f64> = values.iter().flat_map(|v| v.iter().copied()).collect();
-                self.rows(&vectors, &vectors_at, name, D, &flat)?;
+                self.shaped(&vectors, &vectors_at, name, vec![values.len(), D], &flat)?;
             }
         }
 
@@ -191,22 +191,24 @@ impl Writer<'_> {
 
     /// A one-dimensional dataset holding `values`.
     fn dataset<T: H5Type>(&self, parent: &Group, at: &str, name: &str, values: &[T]) -> Result<hdf5::Dataset> {
+        self.shaped(parent, at, name, vec![values.len()], values)
+    }
+
+    /// A dataset of the given shape holding `values`, row-major.
+    fn shaped<T: H5Type>(
+        &self,
+        parent: &Group,
+        at: &str,
+        name: &str,
+        shape: Vec<usize>,
+        values: &[T],
+    ) -> Result<hdf5::Dataset> {
         let what = || format!("writing dataset `{at}/{name}`");
-        let ds = self.cx.h5(what, parent.new_dataset::<T>().shape(values.len()).create(name))?;
+        let ds = self.cx.h5(what, parent.new_dataset::<T>().shape(shape).create(name))?;
         if !values.is_empty() {
             self.cx.h5(what, ds.write_raw(values))?;
         }
         Ok(ds)
-    }
-
-    /// A two-dimensional dataset of `values.len() / width` rows of `width` values.
-    fn rows(&self, parent: &Group, at: &str, name: &str, width: usize, values: &[f64]) -> Result<()> {
-        let what = || format!("writing dataset `{at}/{name}`");
-        let ds = self.cx.h5(what, parent.new_dataset::<f64>().shape((values.len() / width, width)).create(name))?;
-        if !values.is_empty() {
-            self.cx.h5(what, ds.write_raw(values))?;
-        }
-        Ok(())
     }
 
     /// A new group (`at` is its path, for messages).

@@ -124,38 +124,32 @@ fn set_grid(cx: &FileContext, x: &mut Xml, h5: &str, set: &SetLayout, d: usize) 
         )));
     }
     let n = set.len;
-    let src = |ds: &str| format!("{h5}:/{}/{}/{}/{ds}", layout::PARTICLES, set.name, layout::ARRAYS);
+    let source = |group: &str, dataset: &str| format!("{h5}:/{}/{}/{group}/{dataset}", layout::PARTICLES, set.name);
 
     x.open("Grid", &[("Name", &set.name), ("GridType", "Uniform")]);
     x.empty(
         "Topology",
         &[("TopologyType", "Polyvertex"), ("NumberOfElements", &n.to_string()), ("NodesPerElement", "1")],
     );
-    // The copies of the vectors stored by components, `len × D`.
-    let rows = |name: &str| format!("{h5}:/{}/{}/{}/{name}", layout::PARTICLES, set.name, layout::XDMF_VECTORS);
     x.open("Geometry", &[("GeometryType", if d == 3 { "XYZ" } else { "XY" })]);
-    x.heavy(&[n, d], &rows(names::POSITION));
+    x.heavy(&[n, d], &source(layout::XDMF_VECTORS, names::POSITION));
     x.close("Geometry");
 
-    for p in &set.properties {
-        let storage = Storage::of(&p.name, p.kind, d);
+    // The position is the geometry, not an attribute.
+    for p in set.properties.iter().filter(|p| !(p.name == names::POSITION && p.kind == PropertyKind::Vector)) {
         let (attribute_type, dims) = match p.kind {
             PropertyKind::Scalar => ("Scalar", vec![n]),
             PropertyKind::Vector => ("Vector", vec![n, d]),
             PropertyKind::Tensor if d == 3 => ("Tensor", vec![n, d * d]),
             PropertyKind::Tensor => ("Matrix", vec![n, d, d]),
         };
-        match storage {
-            Storage::Components(_) if p.name == names::POSITION => continue,
-            Storage::Components(_) => {
-                x.open("Attribute", &[("Name", &p.name), ("AttributeType", attribute_type), ("Center", "Node")]);
-                x.heavy(&dims, &rows(&p.name));
-            }
-            Storage::Flat { dataset, .. } => {
-                x.open("Attribute", &[("Name", &p.name), ("AttributeType", attribute_type), ("Center", "Node")]);
-                x.heavy(&dims, &src(&dataset));
-            }
-        }
+        // A vector split into components in `arrays` is read from its `len × D` copy.
+        let data = match Storage::of(&p.name, p.kind, d) {
+            Storage::Components(_) => source(layout::XDMF_VECTORS, &p.name),
+            Storage::Flat { dataset, .. } => source(layout::ARRAYS, &dataset),
+        };
+        x.open("Attribute", &[("Name", &p.name), ("AttributeType", attribute_type), ("Center", "Node")]);
+        x.heavy(&dims, &data);
         x.close("Attribute");
     }
     x.close("Grid");

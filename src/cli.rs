@@ -210,7 +210,7 @@ pub struct RunArgs {
     #[arg(long, allow_negative_numbers = true)]
     pub dt: Option<f64>,
     /// Turbulence model: none, mixing-length, smagorinsky, sps, wall-smagorinsky, wale, sigma,
-    /// smag-mcg.
+    /// smag-mcg, delta-les (on edac), sph-eps and sph-alpha (on wcsph and delta-plus).
     #[arg(long, default_value = "none")]
     pub turbulence: String,
     /// Filter width Δ of the turbulence model: dx (the particle spacing, the default),
@@ -220,6 +220,9 @@ pub struct RunArgs {
     /// Mixing length L_m of the mixing-length model (default C_s Δ with C_s = 0.1).
     #[arg(long, allow_negative_numbers = true)]
     pub mixing_length: Option<f64>,
+    /// The smoothing ε of SPH-ε and SPH-α, in [0, 1] (default 0.8, Monaghan 2017's for SPH-ε).
+    #[arg(long, allow_negative_numbers = true)]
+    pub epsilon: Option<f64>,
     /// Use the Bonet–Lok corrected kernel gradient for the model's velocity gradient.
     #[arg(long)]
     pub gradient_correction: bool,

@@ -102,12 +102,12 @@ fn bad_turbulence_settings_are_one_line_errors() {
     for (extra, expected) in [
         (
             "--turbulence k-epsilon",
-            "unknown turbulence model `k-epsilon`: the models are none, mixing-length, smagorinsky, sps, wall-smagorinsky, wale, sigma, smag-mcg, delta-les",
+            "unknown turbulence model `k-epsilon`: the models are none, mixing-length, smagorinsky, sps, wall-smagorinsky, wale, sigma, smag-mcg, delta-les, sph-eps, sph-alpha",
         ),
         (
             "--scheme wcsph --turbulence delta-les",
             "the scheme `wcsph` cannot take the turbulence model `delta-les`: it takes mixing-length, smagorinsky, sps, \
-             wall-smagorinsky, wale, sigma, smag-mcg (δ-LES-SPH's terms diffuse the pressure EDAC evolves: \
+             wall-smagorinsky, wale, sigma, smag-mcg, sph-eps, sph-alpha (δ-LES-SPH's terms diffuse the pressure EDAC evolves: \
              `--scheme edac`; δ-LES-SPH itself is `--scheme delta-les`)",
         ),
         ("--turbulence wale --filter-width 2dx", "unknown filter width `2dx`: the widths are dx, dx-sqrt-d, h"),

@@ -7,9 +7,12 @@ use common::{last_snapshot, snapshot_at};
 use schemes::{FluidParameters, Model, SchemeName};
 use sph::cases::tgv2d::TaylorGreen2d;
 use sph::driver::{Outcome, Settings, run};
+use sph_runtime::dsl::Nothing;
+use sph_runtime::integrator::Integrated;
 use sph_runtime::io::read_snapshot;
 use sph_runtime::kernel::QuinticSpline;
 use sph_runtime::prelude::*;
+use sph_runtime::solver::InitialValue;
 
 /// Molteni & Colagrossi's density diffusion (2009, doi:10.1016/j.cpc.2008.12.004):
 /// dρ_i/dt += δ h c0 Σ_j 2 (ρ_i − ρ_j) (x_ij · ∇_i W_ij)/(r_ij² + 0.01 h²) m_j/ρ_j.
@@ -96,5 +99,71 @@ fn an_outside_term_where_nothing_reads_it_is_a_warning() {
             &["`arho` of set `fluid` is written by `MolteniColagrossi` (group `rates`) and read by nothing"]
         };
         assert_eq!(outcome.summary.warnings, expected, "{scheme}");
+    }
+}
+
+/// dτ/dt = 1: the particle's age τ, integrated with the flow.
+struct Ageing;
+
+#[equation]
+impl Ageing {
+    fn post_loop(&self, d_aage: &mut f64) {
+        *d_aage = 1.0;
+    }
+}
+
+/// Counts the steps a particle has lived through, once after each.
+struct StepCount;
+
+#[equation]
+impl StepCount {
+    fn post_loop(&self, d_steps_lived: &mut f64) {
+        *d_steps_lived += 1.0;
+    }
+}
+
+/// A model with state of its own: an integrated age (as k-ε integrates k and ε) and an
+/// after-step stage (as a vorticity correction runs after the step).
+struct Age;
+
+impl<const D: usize> Model<D> for Age {
+    type Rates = Nothing;
+    fn name(&self) -> String {
+        "age".into()
+    }
+    fn stages<K: Kernel<D>>(&self, p: &FluidParameters, kernel: K) -> Vec<Box<dyn Stage<D>>> {
+        vec![Group::new("ageing", &p.fluid, &[], kernel, (Ageing,)).boxed()]
+    }
+    fn rates(&self, _: &FluidParameters) -> Nothing {
+        Nothing
+    }
+    fn integrated(&self, p: &FluidParameters) -> Vec<Integrated> {
+        vec![Integrated::new(&p.fluid, "age", "aage")]
+    }
+    fn initial(&self, p: &FluidParameters) -> Vec<InitialValue> {
+        vec![InitialValue { set: p.fluid.clone(), property: "age".into(), value: 0.0 }]
+    }
+    fn post_step<K: Kernel<D>>(&self, p: &FluidParameters, kernel: K) -> Vec<Box<dyn Stage<D>>> {
+        vec![Group::new("step count", &p.fluid, &[], kernel, (StepCount,)).boxed()]
+    }
+}
+
+#[test]
+fn a_model_integrates_its_own_variables_and_runs_after_each_step_in_every_scheme() {
+    for scheme in SchemeName::ALL {
+        let case = TaylorGreen2d::new(8, 100.0);
+        let dir = tempfile::tempdir().unwrap();
+        let mut settings = Settings::new(0.01);
+        settings.max_steps = Some(3);
+        settings.outputs = 1;
+        settings.out = Some(dir.path().into());
+        let outcome = run(&case, &settings, |p| schemes::build_with(scheme, p, QuinticSpline, &Age)).unwrap();
+        assert_eq!(outcome.summary.steps, 3);
+        let (particles, info) = read_snapshot::<2>(last_snapshot(dir.path())).unwrap();
+        let fluid = particles.get("fluid").unwrap();
+        for (age, steps) in fluid.scalar("age").unwrap().iter().zip(fluid.scalar("steps_lived").unwrap()) {
+            assert!((age - info.t).abs() < 1e-12, "{scheme}: age {age} at t = {}", info.t);
+            assert_eq!(*steps, 3.0, "{scheme}");
+        }
     }
 }

@@ -18,7 +18,7 @@
 //! Property names: `x` position, `v` velocity, `acc` acceleration dv/dt, `m` mass, `h`
 //! smoothing length, `rho` density, `arho` its rate dρ/dt, `p` pressure, `ap` its rate
 //! dp/dt, `cs` sound speed, `V` number density Σ_j W_ij (PySPH's; the volume is 1/V),
-//! `vhat` advection (transport or XSPH) velocity, `acchat` the extra acceleration of the
+//! `vhat` advection (transport or XSPH) velocity, `vsmooth` SPH-ε's smoothing velocity v̂ − v, `acchat` the extra acceleration of the
 //! transport velocity, `gradv` velocity gradient G_kl = ∂v_k/∂x_l, `gradrho` density
 //! gradient, `lmat` kernel-gradient correction matrix, `pavg` average neighbour pressure,
 //! `shift` shifting displacement, `vshift` shifting velocity δu, `nut` eddy viscosity ν_t,
@@ -34,6 +34,7 @@ pub mod edac;
 pub mod gradient;
 pub mod les;
 pub mod pair_terms;
+pub mod regularised;
 pub mod turbulence;
 pub mod tvf;
 pub mod walls;

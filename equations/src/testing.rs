@@ -144,3 +144,18 @@ pub fn max_norm<const D: usize>(values: &[Vector<D>]) -> f64 {
 pub fn assert_close(a: f64, b: f64, tol: f64) {
     assert!((a - b).abs() <= tol * (1.0 + b.abs()), "{a} against {b} (difference {:e})", a - b);
 }
+
+/// Σ_n Δx² W(|r_n|) cos(k x_n) over the offsets r_n = Δx (i, j) of a square lattice: the
+/// kernel's Fourier transform at (k, 0) as a lattice sum makes it (aliasing included), what a
+/// kernel-weighted sum does to a mode on a lattice.
+pub fn lattice_transform<K: Kernel<2>>(kernel: K, dx: f64, h: f64, k: f64) -> f64 {
+    let reach = (kernel.support(h) / dx).ceil() as i64;
+    let mut sum = 0.0;
+    for i in -reach..=reach {
+        for j in -reach..=reach {
+            let (x, y) = (i as f64 * dx, j as f64 * dx);
+            sum += dx * dx * kernel.value((x * x + y * y).sqrt(), h) * (k * x).cos();
+        }
+    }
+    sum
+}

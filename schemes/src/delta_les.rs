@@ -54,7 +54,7 @@ pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, ke
         model.rates(p),
     );
     stages.push(Group::new("rates", fluid, &[fluid], kernel, rates).boxed());
-    Scheme::new("delta-les", stages, integrator(p), p.time_step.clone())
+    crate::model::with_model(Scheme::new("delta-les", stages, integrator(p), p.time_step.clone()), p, kernel, model)
 }
 
 /// The stages before the model's of δ-LES-SPH and LES-SPH: `equation of state`,

@@ -90,5 +90,5 @@ pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, ke
     }
     let mut scheme = Scheme::new("delta-plus", stages, crate::wcsph::integrator(p), p.time_step.clone());
     scheme.post_step.push(Group::new("shifting", fluid, &[], kernel, (ApplyShifting,)).update_nnps(true).boxed());
-    scheme
+    crate::model::with_model(scheme, p, kernel, model)
 }

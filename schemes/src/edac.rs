@@ -64,7 +64,7 @@ pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, ke
         ),
     );
     stages.push(walls::rates(rates, p, (pressure, TvfWallViscosity { nu: p.nu }, evolution), (pressure, evolution)));
-    Scheme::new("edac", stages, integrator(p, true), p.time_step.clone())
+    crate::model::with_model(Scheme::new("edac", stages, integrator(p, true), p.time_step.clone()), p, kernel, model)
 }
 
 /// v with acc, v̂ = v + h acchat, x with v̂, and p with ap when `pressure` is evolved.

@@ -59,5 +59,6 @@ pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, ke
         Integrated::new(fluid, "v", "acc"),
         Integrated::new(fluid, "rho", "arho"),
     ];
-    Scheme::new("les-sph", stages, Integrator::new(p.integrator, variables), p.time_step.clone())
+    let scheme = Scheme::new("les-sph", stages, Integrator::new(p.integrator, variables), p.time_step.clone());
+    crate::model::with_model(scheme, p, kernel, model)
 }

@@ -13,6 +13,7 @@ pub mod les_sph;
 mod model;
 mod name;
 mod parameters;
+mod regularised;
 mod turbulence;
 pub mod tvf;
 pub mod walls;
@@ -23,6 +24,7 @@ pub use les_model::DeltaLesTerms;
 pub use model::{Laminar, Model};
 pub use name::SchemeName;
 pub use parameters::{FluidParameters, WallCondition};
+pub use regularised::{Regularised, Smoothing};
 pub use turbulence::{EddyViscosity, FilterWidth, SubgridForce, Turbulence, TurbulenceModel};
 
 use equations::turbulence::{McgEddyViscosity, SubgridStressDivergence};
@@ -42,19 +44,37 @@ pub fn build<const D: usize, K: Kernel<D>>(
     };
     let turbulence = turbulence.clone();
     match turbulence.model.force() {
-        SubgridForce::StressDivergence => {
+        Some(SubgridForce::StressDivergence) => {
             build_with(name, p, kernel, &EddyViscosity { turbulence, force: SubgridStressDivergence })
         }
-        SubgridForce::MonaghanClearyGingold => {
+        Some(SubgridForce::MonaghanClearyGingold) => {
             build_with(name, p, kernel, &EddyViscosity { turbulence, force: McgEddyViscosity })
         }
         // Only EDAC evolves the pressure the model diffuses ([`check`] refuses the others);
         // building it for EDAC alone keeps the other schemes from compiling a copy with it.
-        SubgridForce::DeltaLes => match name {
+        Some(SubgridForce::DeltaLes) => match name {
             SchemeName::Edac => edac::scheme(p, kernel, &DeltaLesTerms),
-            _ => panic!("the scheme `{name}` cannot take the model `delta-les`: `schemes::check` says so"),
+            _ => refused(name, turbulence.model),
         },
+        // Likewise the regularised models on the continuity schemes whose particles move at v
+        // (one model type for both, so each scheme is compiled once with it).
+        None => {
+            let model = match turbulence.model {
+                TurbulenceModel::SphAlpha => Regularised::sph_alpha(turbulence.epsilon),
+                _ => Regularised::sph_epsilon(turbulence.epsilon),
+            };
+            match name {
+                SchemeName::Wcsph => wcsph::scheme(p, kernel, &model),
+                SchemeName::DeltaPlus => delta_plus::scheme(p, kernel, &model),
+                _ => refused(name, turbulence.model),
+            }
+        }
     }
+}
+
+/// The panic of [`build`] for a pair [`check`] refuses: a caller that skipped the check.
+fn refused(name: SchemeName, model: TurbulenceModel) -> ! {
+    panic!("the scheme `{name}` cannot take the model `{model}`: `schemes::check` says so")
 }
 
 /// The scheme `name` with `kernel` and any `model`: a user's model goes into a built-in
@@ -113,10 +133,15 @@ pub fn check(
         return Ok(());
     }
     let names: Vec<&str> = models.iter().map(|m| m.name()).collect();
-    let hint = if turbulence.model == TurbulenceModel::DeltaLes {
-        " (δ-LES-SPH's terms diffuse the pressure EDAC evolves: `--scheme edac`; δ-LES-SPH itself is `--scheme delta-les`)"
-    } else {
-        ""
+    let hint = match turbulence.model {
+        TurbulenceModel::DeltaLes => {
+            " (δ-LES-SPH's terms diffuse the pressure EDAC evolves: `--scheme edac`; δ-LES-SPH itself is `--scheme delta-les`)"
+        }
+        TurbulenceModel::SphEpsilon | TurbulenceModel::SphAlpha if !name.moves_particles_at_v() => {
+            " (the regularised models move the particles with their smoothed velocity, and this scheme moves them with \
+             a velocity of its own: `--scheme wcsph` or `--scheme delta-plus`)"
+        }
+        _ => "",
     };
     Err(format!(
         "the scheme `{name}` cannot take the turbulence model `{}`: it takes {}{hint}",

@@ -41,15 +41,30 @@ impl SchemeName {
 
     /// The turbulence models the scheme takes: every eddy-viscosity model on every scheme,
     /// since each adds a stage before the momentum group and one force term to it; none on
-    /// δ-LES-SPH, which is a turbulence model itself (a second eddy viscosity would count the
-    /// subgrid stress twice); δ-LES-SPH's terms (`delta-les`) on EDAC alone, the one scheme
-    /// that evolves the pressure they diffuse.
+    /// δ-LES-SPH and LES-SPH, which are turbulence models themselves (a second eddy viscosity
+    /// would count the subgrid stress twice); δ-LES-SPH's terms (`delta-les`) on EDAC alone,
+    /// the one scheme that evolves the pressure they diffuse; SPH-ε and SPH-α on the schemes whose
+    /// particles move at v and whose density follows continuity ([`Self::moves_particles_at_v`]).
     pub fn turbulence_models(self) -> &'static [TurbulenceModel] {
+        use TurbulenceModel::*;
+        const EDAC: [TurbulenceModel; 8] =
+            [MixingLength, Smagorinsky, Sps, WallSmagorinsky, Wale, Sigma, SmagMcg, DeltaLes];
+        const CONTINUITY: [TurbulenceModel; 9] =
+            [MixingLength, Smagorinsky, Sps, WallSmagorinsky, Wale, Sigma, SmagMcg, SphEpsilon, SphAlpha];
         match self {
             SchemeName::DeltaLes | SchemeName::LesSph => &[],
-            SchemeName::Edac => &TurbulenceModel::ALL,
-            _ => &TurbulenceModel::EDDY_VISCOSITY,
+            SchemeName::Edac => &EDAC,
+            SchemeName::Tvf => &TurbulenceModel::EDDY_VISCOSITY,
+            SchemeName::Wcsph | SchemeName::DeltaPlus => &CONTINUITY,
         }
+    }
+
+    /// True when the scheme's particles move at v (x integrated with v), so that a model may
+    /// move them with a velocity of its own ([`Model::added_advection`](crate::Model::added_advection)):
+    /// wcsph, delta-plus and les-sph. EDAC, TVF and δ-LES-SPH move them with their
+    /// transport or shifting velocity.
+    pub fn moves_particles_at_v(self) -> bool {
+        matches!(self, SchemeName::Wcsph | SchemeName::DeltaPlus | SchemeName::LesSph)
     }
 
     /// True when the scheme runs flows with walls: all but δ-LES-SPH, whose shifting has no

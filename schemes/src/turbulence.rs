@@ -1,6 +1,7 @@
 //! Turbulence models on any scheme (`--turbulence NAME`): the stages that compute the eddy
 //! viscosity and the sub-particle stress, placed by each scheme after its density and before
-//! its momentum group, and the force the momentum group adds.
+//! its momentum group, and the force the momentum group adds; and the names of the other
+//! built-in models (δ-LES-SPH's terms, SPH-ε).
 
 use std::fmt;
 use std::str::FromStr;
@@ -35,12 +36,20 @@ pub enum TurbulenceModel {
     /// δ-LES-SPH's closure and turbulent terms on EDAC: ν_T in the viscosity, ν_δ in a
     /// turbulent pressure diffusion (survey §2.3.1; [`crate::DeltaLesTerms`]).
     DeltaLes,
+    /// Monaghan's SPH-ε: the particles move with a smoothed velocity and the momentum takes
+    /// the smoothing stress (survey §2.5, (2.117-2.120); [`crate::Regularised`]).
+    SphEpsilon,
+    /// Monaghan's SPH-α: SPH-ε with the smoothed velocity implicit, the SPH inverse of the
+    /// Helmholtz operator (Monaghan 2002; [`crate::Regularised`]).
+    SphAlpha,
 }
 
 impl TurbulenceModel {
-    /// Every model: the eddy-viscosity models, then δ-LES-SPH's terms.
-    pub const ALL: [TurbulenceModel; 8] = {
-        let mut all = [TurbulenceModel::DeltaLes; 8];
+    /// Every model: the eddy-viscosity models, then δ-LES-SPH's terms, SPH-ε and SPH-α.
+    pub const ALL: [TurbulenceModel; 10] = {
+        let mut all = [TurbulenceModel::DeltaLes; 10];
+        all[8] = TurbulenceModel::SphEpsilon;
+        all[9] = TurbulenceModel::SphAlpha;
         let mut k = 0;
         while k < Self::EDDY_VISCOSITY.len() {
             all[k] = Self::EDDY_VISCOSITY[k];
@@ -71,15 +80,19 @@ impl TurbulenceModel {
             TurbulenceModel::Sigma => "sigma",
             TurbulenceModel::SmagMcg => "smag-mcg",
             TurbulenceModel::DeltaLes => "delta-les",
+            TurbulenceModel::SphEpsilon => "sph-eps",
+            TurbulenceModel::SphAlpha => "sph-alpha",
         }
     }
 
-    /// How the model's stress acts on the momentum.
-    pub fn force(self) -> SubgridForce {
+    /// How the model's stress acts on the momentum; `None` for a model with no subgrid stress
+    /// (SPH-ε and SPH-α, which smooth the velocity that moves the particles instead).
+    pub fn force(self) -> Option<SubgridForce> {
         match self {
-            TurbulenceModel::SmagMcg => SubgridForce::MonaghanClearyGingold,
-            TurbulenceModel::DeltaLes => SubgridForce::DeltaLes,
-            _ => SubgridForce::StressDivergence,
+            TurbulenceModel::SmagMcg => Some(SubgridForce::MonaghanClearyGingold),
+            TurbulenceModel::DeltaLes => Some(SubgridForce::DeltaLes),
+            TurbulenceModel::SphEpsilon | TurbulenceModel::SphAlpha => None,
+            _ => Some(SubgridForce::StressDivergence),
         }
     }
 }
@@ -171,12 +184,26 @@ pub struct Turbulence {
     /// Whether the velocity gradient uses the Bonet–Lok corrected kernel gradient
     /// (2.110-2.111), exact for linear fields, at the cost of one more sweep.
     pub corrected_gradient: bool,
+    /// The smoothing ε of [`TurbulenceModel::SphEpsilon`] and [`TurbulenceModel::SphAlpha`],
+    /// in [0, 1].
+    pub epsilon: f64,
 }
 
 impl Turbulence {
-    /// `model` with the default settings: Δ = Δx, plain gradient.
+    /// The regularised models' ε unless told otherwise: Monaghan 2017's 0.8 for SPH-ε (the
+    /// one value the abstracts of the papers give, `../shared/formulas/walls-and-cases.md`
+    /// §3; SPH-α's paper gives none that could be read).
+    pub const DEFAULT_EPSILON: f64 = 0.8;
+
+    /// `model` with the default settings: Δ = Δx, plain gradient, ε = 0.8.
     pub fn new(model: TurbulenceModel) -> Self {
-        Turbulence { model, filter_width: FilterWidth::default(), mixing_length: None, corrected_gradient: false }
+        Turbulence {
+            model,
+            filter_width: FilterWidth::default(),
+            mixing_length: None,
+            corrected_gradient: false,
+            epsilon: Self::DEFAULT_EPSILON,
+        }
     }
 }
 
@@ -242,6 +269,12 @@ fn stages<const D: usize, K: Kernel<D>>(
         TurbulenceModel::Sigma => gradient_stage(fluid, kernel, corrected, Sigma::new(delta), stress),
         TurbulenceModel::SmagMcg => gradient_stage(fluid, kernel, corrected, Smagorinsky::new(delta), Nothing),
         TurbulenceModel::DeltaLes => return Model::<D>::stages(&crate::DeltaLesTerms, p, kernel),
+        TurbulenceModel::SphEpsilon => {
+            return Model::<D>::stages(&crate::Regularised::sph_epsilon(turbulence.epsilon), p, kernel);
+        }
+        TurbulenceModel::SphAlpha => {
+            return Model::<D>::stages(&crate::Regularised::sph_alpha(turbulence.epsilon), p, kernel);
+        }
     };
     stages.push(stage);
     stages

@@ -47,5 +47,6 @@ pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, ke
         (pressure, p.body_force_equation::<D>(), TvfViscosity { nu: p.nu }, TvfArtificialStress, model.rates(p)),
     );
     stages.push(walls::rates(rates, p, (pressure, TvfWallViscosity { nu: p.nu }), (pressure,)));
-    Scheme::new("tvf", stages, crate::edac::integrator(p, false), p.time_step.clone())
+    let scheme = Scheme::new("tvf", stages, crate::edac::integrator(p, false), p.time_step.clone());
+    crate::model::with_model(scheme, p, kernel, model)
 }

@@ -55,7 +55,7 @@ pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, ke
         (ContinuityEquation, PressureGradient, MorrisWallViscosity { nu: p.nu }, artificial),
         (ContinuityEquation, PressureGradient, artificial),
     ));
-    Scheme::new("wcsph", stages, integrator(p), p.time_step.clone())
+    crate::model::with_model(Scheme::new("wcsph", stages, integrator(p), p.time_step.clone()), p, kernel, model)
 }
 
 /// x with v, v with acc, ρ with dρ/dt: the integrator of the continuity-based schemes.

@@ -154,6 +154,14 @@ fn launch_of(args: &RunArgs) -> Result<Launch, String> {
         || turbulence.as_ref().is_some_and(|t| t.model == TurbulenceModel::DeltaLes);
     if closure {
         settings.labels = vec![("turbulence".into(), "delta-les".into()), ("filter_width".into(), "2h".into())];
+    } else if let Some(t) =
+        turbulence.as_ref().filter(|t| matches!(t.model, TurbulenceModel::SphEpsilon | TurbulenceModel::SphAlpha))
+    {
+        settings.labels = vec![
+            ("turbulence".into(), t.model.to_string()),
+            ("filter_width".into(), "none".into()),
+            ("epsilon".into(), t.epsilon.to_string()),
+        ];
     } else if let Some(t) = &turbulence {
         settings.labels =
             vec![("turbulence".into(), t.model.to_string()), ("filter_width".into(), t.filter_width.to_string())];
@@ -172,6 +180,7 @@ fn turbulence(args: &RunArgs) -> Result<Option<Turbulence>, String> {
         let given = [
             (args.filter_width.is_some(), "--filter-width"),
             (args.mixing_length.is_some(), "--mixing-length"),
+            (args.epsilon.is_some(), "--epsilon"),
             (args.gradient_correction, "--gradient-correction"),
         ];
         if let Some((_, option)) = given.iter().find(|(given, _)| *given) {
@@ -184,12 +193,34 @@ fn turbulence(args: &RunArgs) -> Result<Option<Turbulence>, String> {
     let model: TurbulenceModel = args.turbulence.parse()?;
     let mut turbulence = Turbulence::new(model);
     if let Some(width) = &args.filter_width {
-        if model == TurbulenceModel::DeltaLes {
-            return Err(format!("--filter-width {width}: δ-LES-SPH's terms have their own length, l = 2h"));
+        match model {
+            TurbulenceModel::DeltaLes => {
+                return Err(format!("--filter-width {width}: δ-LES-SPH's terms have their own length, l = 2h"));
+            }
+            TurbulenceModel::SphEpsilon | TurbulenceModel::SphAlpha => {
+                return Err(format!(
+                    "--filter-width {width}: `{model}` smooths over the kernel's support; it has no filter width"
+                ));
+            }
+            _ => turbulence.filter_width = width.parse()?,
         }
-        turbulence.filter_width = width.parse()?;
+    }
+    let regularised = matches!(model, TurbulenceModel::SphEpsilon | TurbulenceModel::SphAlpha);
+    if args.gradient_correction && regularised {
+        return Err(format!("--gradient-correction: `{model}` takes no velocity gradient"));
     }
     turbulence.corrected_gradient = args.gradient_correction;
+    if let Some(epsilon) = args.epsilon {
+        if !regularised {
+            return Err(format!("--epsilon is a setting of `--turbulence sph-eps` and `sph-alpha`, not of `{model}`"));
+        }
+        if !(0.0..=1.0).contains(&epsilon) {
+            return Err(format!(
+                "--epsilon {epsilon}: the smoothing of `{model}` must be in [0, 1] (0: none, 1: the most)"
+            ));
+        }
+        turbulence.epsilon = epsilon;
+    }
     if let Some(length) = args.mixing_length {
         if model != TurbulenceModel::MixingLength {
             return Err(format!("--mixing-length is a setting of `--turbulence mixing-length`, not of `{model}`"));

@@ -27,26 +27,54 @@ pub struct Integrated {
     /// h · rate with the stage's step h (Adami et al. 2013: v̂ = v + h · dv̂/dt); `None` for
     /// an ordinary state advanced from its saved value.
     pub base: Option<String>,
+    /// A second rate added to `rate` (positions moved at v plus a model's velocity, SPH-ε's
+    /// smoothing velocity say); each step adds h · extra after h · rate, so a zero extra rate
+    /// leaves the state bit for bit as without it. Every integrator keeps its order with it
+    /// but Verlet, whose drift takes the extra rate of the last evaluation (first order in
+    /// it). `None` for none.
+    pub extra_rate: Option<String>,
 }
 
 impl Integrated {
     /// `state` of `set` advanced with `rate`.
     pub fn new(set: &str, state: &str, rate: &str) -> Self {
-        Integrated { set: set.into(), state: state.into(), rate: rate.into(), base: None }
+        Integrated { set: set.into(), state: state.into(), rate: rate.into(), base: None, extra_rate: None }
     }
 
     /// A transport velocity `state` = `base` + h · `rate` at every stage; it must come after
     /// `base` and before the positions that move with it in the integrator's list.
     pub fn transport(set: &str, state: &str, base: &str, rate: &str) -> Self {
-        Integrated { set: set.into(), state: state.into(), rate: rate.into(), base: Some(base.into()) }
+        Integrated {
+            set: set.into(),
+            state: state.into(),
+            rate: rate.into(),
+            base: Some(base.into()),
+            extra_rate: None,
+        }
+    }
+
+    /// The variable with `extra` added to its rate.
+    pub fn with_extra_rate(mut self, extra: &str) -> Self {
+        self.extra_rate = Some(extra.into());
+        self
     }
 
     /// state = (saved or base) + h · rate.
     fn advance<const D: usize>(&self, set: &mut crate::ParticleSet<D>, h: f64) -> Result<()> {
-        match &self.base {
-            Some(base) => axpy(set, &self.state, base, h, &self.rate),
-            None => axpy(set, &self.state, &self.saved(), h, &self.rate),
-        }
+        let from = self.base.clone().unwrap_or_else(|| self.saved());
+        self.step_from(set, &from, h)
+    }
+
+    /// state = `from` + h · rate (+ h · extra rate).
+    fn step_from<const D: usize>(&self, set: &mut crate::ParticleSet<D>, from: &str, h: f64) -> Result<()> {
+        let terms = self.terms(h);
+        let terms: Vec<(f64, &str)> = terms.iter().map(|(c, b)| (*c, b.as_str())).collect();
+        combine(set, &self.state, from, &terms)
+    }
+
+    /// (h, rate) and, with an extra rate, (h, extra).
+    fn terms(&self, h: f64) -> Vec<(f64, String)> {
+        std::iter::once(&self.rate).chain(&self.extra_rate).map(|r| (h, r.clone())).collect()
     }
 
     fn saved(&self) -> String {
@@ -129,7 +157,10 @@ impl Integrator {
                     if v.base.is_some() {
                         return v.advance(set, dt);
                     }
-                    combine(set, &v.state, &v.saved(), &[(0.5 * dt, &v.stage_rate(1)), (0.5 * dt, &v.rate)])
+                    let mut terms = vec![(0.5 * dt, v.stage_rate(1))];
+                    terms.extend(v.terms(0.5 * dt));
+                    let terms: Vec<(f64, &str)> = terms.iter().map(|(c, b)| (*c, b.as_str())).collect();
+                    combine(set, &v.state, &v.saved(), &terms)
                 })?;
                 system.update_neighbours()
             }
@@ -150,17 +181,11 @@ impl Integrator {
                     if v.base.is_some() {
                         return v.advance(set, dt);
                     }
-                    combine(
-                        set,
-                        &v.state,
-                        &v.saved(),
-                        &[
-                            (sixth, &v.stage_rate(1)),
-                            (2.0 * sixth, &v.stage_rate(2)),
-                            (2.0 * sixth, &v.stage_rate(3)),
-                            (sixth, &v.rate),
-                        ],
-                    )
+                    let mut terms =
+                        vec![(sixth, v.stage_rate(1)), (2.0 * sixth, v.stage_rate(2)), (2.0 * sixth, v.stage_rate(3))];
+                    terms.extend(v.terms(sixth));
+                    let terms: Vec<(f64, &str)> = terms.iter().map(|(c, b)| (*c, b.as_str())).collect();
+                    combine(set, &v.state, &v.saved(), &terms)
                 })?;
                 system.update_neighbours()
             }
@@ -174,15 +199,10 @@ impl Integrator {
                 let kick = |set: &mut crate::ParticleSet<D>, v: &Integrated| match &v.base {
                     Some(_) => v.advance(set, 0.5 * dt),
                     None if drifts(v) => Ok(()),
-                    None => axpy(set, &v.state, &v.state, 0.5 * dt, &v.rate),
+                    None => v.step_from(set, &v.state, 0.5 * dt),
                 };
                 self.each(system, kick)?;
-                self.each(
-                    system,
-                    |set, v| {
-                        if drifts(v) { axpy(set, &v.state, &v.state, dt, &v.rate) } else { Ok(()) }
-                    },
-                )?;
+                self.each(system, |set, v| if drifts(v) { v.step_from(set, &v.state, dt) } else { Ok(()) })?;
                 system.update_neighbours()?;
                 evaluate(system, t + dt)?;
                 self.each(system, kick)
@@ -229,9 +249,12 @@ impl Integrator {
         })
     }
 
-    /// rate_k = rate, for every variable.
+    /// rate_k = rate (+ extra rate), for every variable.
     fn keep_rates<const D: usize>(&self, system: &mut System<D>, k: usize) -> Result<()> {
-        self.apply(system, |v| Some(Combination { out: v.stage_rate(k), a: v.rate.clone(), terms: vec![] }))
+        self.apply(system, |v| {
+            let terms = v.extra_rate.iter().map(|extra| (1.0, extra.clone())).collect();
+            Some(Combination { out: v.stage_rate(k), a: v.rate.clone(), terms })
+        })
     }
 
     /// state = state0 + h · rate for every variable (in order; a transport velocity from its
@@ -239,7 +262,7 @@ impl Integrator {
     fn advance<const D: usize>(&self, system: &mut System<D>, h: f64) -> Result<()> {
         self.apply(system, |v| {
             let a = v.base.clone().unwrap_or_else(|| v.saved());
-            Some(Combination { out: v.state.clone(), a, terms: vec![(h, v.rate.clone())] })
+            Some(Combination { out: v.state.clone(), a, terms: v.terms(h) })
         })?;
         system.update_neighbours()
     }

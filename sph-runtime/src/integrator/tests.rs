@@ -31,21 +31,41 @@ impl<const D: usize> crate::Kernel<D> for NoKernel {
     }
 }
 
-/// |x(T) − cos T| after integrating to T = 1 with `steps` steps.
-fn error(kind: IntegratorKind, steps: usize) -> f64 {
+/// The drift e = `rate` · x: with it as the extra rate of x, the positions move at v + e.
+struct Drift {
+    rate: f64,
+}
+
+#[equation]
+impl Drift {
+    fn post_loop(&self, d_x: Vector<D>, d_drift: &mut Vector<D>) {
+        *d_drift = d_x * self.rate;
+    }
+}
+
+/// x(1) of x' = v (+ e), v' = −x, x(0) = 1, v(0) = 0 in `steps` steps, with the drift
+/// e = `drift` · x as x's extra rate when `drift` is given.
+fn oscillator(kind: IntegratorKind, steps: usize, drift: Option<f64>) -> f64 {
     let mut set = ParticleSet::<1>::new("mass", 1);
     set.set_vector("x", vec![Vector::<1>::new(1.0)]).unwrap();
     set.set_scalar("h", vec![0.1]).unwrap();
-    set.add_property("v", PropertyKind::Vector).unwrap();
-    set.add_property("acc", PropertyKind::Vector).unwrap();
+    for name in ["v", "acc", "drift"] {
+        set.add_property(name, PropertyKind::Vector).unwrap();
+    }
     let mut particles = Particles::new();
     particles.add(set).unwrap();
     let domain = Domain::new(Vector::repeat(-10.0), Vector::repeat(10.0), [false]).unwrap();
     let mut system = System::new(particles, domain, 1.0).unwrap();
-    let mut spring = Group::new("spring", "mass", &[], NoKernel, (Spring,)).boxed();
-    let mut evaluate = |s: &mut System<1>, t: f64| spring.run(s, t, 0.0);
-    let integrator =
-        Integrator::new(kind, vec![Integrated::new("mass", "x", "v"), Integrated::new("mass", "v", "acc")]);
+    let mut positions = Integrated::new("mass", "x", "v");
+    let mut stage = match drift {
+        Some(rate) => {
+            positions = positions.with_extra_rate("drift");
+            Group::new("spring", "mass", &[], NoKernel, (Spring, Drift { rate })).boxed()
+        }
+        None => Group::new("spring", "mass", &[], NoKernel, (Spring,)).boxed(),
+    };
+    let mut evaluate = |s: &mut System<1>, t: f64| stage.run(s, t, 0.0);
+    let integrator = Integrator::new(kind, vec![positions, Integrated::new("mass", "v", "acc")]);
     if integrator.needs_initial_rates() {
         evaluate(&mut system, 0.0).unwrap();
     }
@@ -53,7 +73,12 @@ fn error(kind: IntegratorKind, steps: usize) -> f64 {
     for n in 0..steps {
         integrator.step(&mut system, n as f64 * dt, dt, &mut evaluate).unwrap();
     }
-    (system.particles().get("mass").unwrap().vector("x").unwrap()[0][0] - 1f64.cos()).abs()
+    system.particles().get("mass").unwrap().vector("x").unwrap()[0][0]
+}
+
+/// |x(T) − cos T| after integrating to T = 1 with `steps` steps.
+fn error(kind: IntegratorKind, steps: usize) -> f64 {
+    (oscillator(kind, steps, None) - 1f64.cos()).abs()
 }
 
 fn order(kind: IntegratorKind) -> f64 {
@@ -88,4 +113,25 @@ fn names_round_trip_and_unknown_names_list_the_choices() {
         "leapfrog".parse::<IntegratorKind>().unwrap_err(),
         "unknown integrator `leapfrog`: the integrators are euler, pec, epec, rk2, rk4, verlet"
     );
+}
+
+#[test]
+fn an_extra_rate_keeps_each_integrators_order_and_a_zero_one_changes_nothing() {
+    // x' = v − x/2, v' = −x against RK4 at 4000 steps. Verlet's drift reuses the extra rate
+    // of the last evaluation, so it is first order in it (said at `Integrated::extra_rate`).
+    let exact = oscillator(IntegratorKind::Rk4, 4000, Some(-0.5));
+    for (kind, expected) in [
+        (IntegratorKind::Euler, 1.0),
+        (IntegratorKind::Pec, 2.0),
+        (IntegratorKind::Epec, 2.0),
+        (IntegratorKind::Rk2, 2.0),
+        (IntegratorKind::Rk4, 4.0),
+        (IntegratorKind::Verlet, 1.0),
+    ] {
+        let error = |steps| (oscillator(kind, steps, Some(-0.5)) - exact).abs();
+        let order = (error(40) / error(80)).log2();
+        assert!((order - expected).abs() < 0.2, "{kind}: order {order}, expected {expected}");
+        let (zero, plain) = (oscillator(kind, 40, Some(0.0)), oscillator(kind, 40, None));
+        assert_eq!(zero.to_bits(), plain.to_bits(), "{kind}: a zero extra rate changed x");
+    }
 }

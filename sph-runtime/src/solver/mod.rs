@@ -12,7 +12,7 @@ mod unread;
 
 pub use health::{check_finite, check_motion, first_non_finite};
 pub use motion::{Motion, PrescribedMotion, REFERENCE_POSITION, RigidMotion, smooth_start};
-pub use scheme::Scheme;
+pub use scheme::{InitialValue, Scheme};
 pub use time_step::TimeStep;
 pub use timings::{CHECKS, INTEGRATOR, NEIGHBOURS, Timings};
 pub use unread::{SimilarName, UnreadProperty, Writer, unread_properties};

@@ -20,20 +20,41 @@ pub struct Scheme<const D: usize> {
     pub time_step: TimeStep,
     /// Stages run once after every step (particle shifting, say), after the integrator.
     pub post_step: Vec<Box<dyn Stage<D>>>,
+    /// Scalar states a model integrates and a case need not know of (k and ε, say), with the
+    /// value each starts from where the set lacks it.
+    pub initial: Vec<InitialValue>,
+}
+
+/// A scalar property of a set and the value it starts from when the set lacks it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InitialValue {
+    /// The particle set.
+    pub set: String,
+    /// The property.
+    pub property: String,
+    /// Its value on every particle.
+    pub value: f64,
 }
 
 impl<const D: usize> Scheme<D> {
     /// A scheme.
     pub fn new(name: &str, stages: Vec<Box<dyn Stage<D>>>, integrator: Integrator, time_step: TimeStep) -> Self {
-        Scheme { name: name.into(), stages, integrator, time_step, post_step: Vec::new() }
+        Scheme { name: name.into(), stages, integrator, time_step, post_step: Vec::new(), initial: Vec::new() }
     }
 
     /// Adds to the sets, as zeros, every property the scheme writes there and they lack:
     /// what an equation writes at the destinations of its stage, and the transport
-    /// velocities the integrator builds. A case then sets only the physical properties
-    /// (x, v, m, h, rho, p, ...), and a model's own properties come with its equations.
-    /// What is only read must be there already: [`Scheme::check`] names what is missing.
+    /// velocities the integrator builds; and, at their [`InitialValue`]s, the states a model
+    /// integrates. A case then sets only the physical properties (x, v, m, h, rho, p, ...),
+    /// and a model's own properties come with it. What is only read must be there already:
+    /// [`Scheme::check`] names what is missing.
     pub fn add_properties(&self, particles: &mut Particles<D>) -> Result<()> {
+        for initial in &self.initial {
+            let set = particles.get_mut(&initial.set)?;
+            if !set.has(&initial.property) {
+                set.set_scalar(&initial.property, vec![initial.value; set.len()])?;
+            }
+        }
         for stage in self.stages.iter().chain(&self.post_step) {
             let set = particles.get_mut(stage.destination())?;
             for equation in stage.describe() {

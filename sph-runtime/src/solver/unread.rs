@@ -119,7 +119,9 @@ impl Uses {
             uses.add_stage(stage.as_ref());
         }
         for v in scheme.integrator.variables() {
-            for property in [Some(&v.state), Some(&v.rate), v.base.as_ref()].into_iter().flatten() {
+            for property in
+                [Some(&v.state), Some(&v.rate), v.base.as_ref(), v.extra_rate.as_ref()].into_iter().flatten()
+            {
                 uses.add_read(&v.set, property, "the integrator");
             }
         }

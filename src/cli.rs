@@ -226,6 +226,10 @@ pub struct RunArgs {
     /// Use the Bonet–Lok corrected kernel gradient for the model's velocity gradient.
     #[arg(long)]
     pub gradient_correction: bool,
+    /// The background pressure of edac and tvf (the survey's mSPH) as a multiple of ρ0 c0²
+    /// (default 1, PySPH's p_b = ρ0 c0²).
+    #[arg(long, allow_negative_numbers = true)]
+    pub background_pressure: Option<f64>,
     /// The condition at the case's walls: no-slip or free-slip (cases with walls only).
     #[arg(long)]
     pub wall: Option<String>,

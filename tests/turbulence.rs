@@ -1,5 +1,10 @@
 //! The eddy-viscosity models from the command line: every model on every scheme, pinned
-//! numbers, the settings, and the errors.
+//! numbers, the settings, and the errors; the regularised models in [`regularised`] (one
+//! test program for both: each one more is a link of the whole library in CI).
+
+mod common;
+#[path = "turbulence/regularised.rs"]
+mod regularised;
 
 use clap::Parser;
 use sph::cli::{Cli, Command, Study};

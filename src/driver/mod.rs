@@ -77,6 +77,9 @@ pub struct Settings {
     pub skin: f64,
     /// The condition at the case's walls.
     pub wall: WallCondition,
+    /// The background pressure of the transport-velocity schemes as a multiple of ρ0 c0²
+    /// (the survey's mSPH parameter); `None` keeps the case's (ρ0 c0², PySPH's).
+    pub background_pressure: Option<f64>,
     /// Settings to name in the summary (the turbulence model, say).
     pub labels: Vec<(String, String)>,
     /// The run's name in the figures' titles (the scheme and its model, `edac+smagorinsky`);
@@ -110,6 +113,7 @@ impl Settings {
             quiet: true,
             skin: 0.2,
             wall: WallCondition::default(),
+            background_pressure: None,
             labels: Vec::new(),
             title: None,
             overwrite: false,
@@ -182,7 +186,9 @@ pub fn fluid_parameters(fluid: &Fluid, time_step: f64, settings: &Settings) -> F
         rho0: fluid.rho0,
         c0: fluid.c0,
         nu: fluid.nu,
-        background_pressure: fluid.background_pressure,
+        background_pressure: settings
+            .background_pressure
+            .map_or(fluid.background_pressure, |factor| factor * fluid.rho0 * fluid.c0 * fluid.c0),
         artificial_viscosity: fluid.artificial_viscosity,
         velocity_scale: fluid.velocity_scale,
         dx: fluid.dx,

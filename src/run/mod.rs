@@ -129,6 +129,16 @@ fn launch_of(args: &RunArgs) -> Result<Launch, String> {
     if matches!(scheme, SchemeName::DeltaLes | SchemeName::LesSph) && args.filter_width.is_some() {
         return Err(format!("--filter-width: the scheme `{scheme}` has its own length, l = 2h"));
     }
+    if let Some(factor) = args.background_pressure {
+        if !matches!(scheme, SchemeName::Edac | SchemeName::Tvf) {
+            return Err(format!(
+                "--background-pressure is a setting of the transport-velocity schemes (edac, tvf), not of `{scheme}`"
+            ));
+        }
+        if !(factor.is_finite() && factor >= 0.0) {
+            return Err(format!("--background-pressure {factor}: must be a multiple of ρ0 c0² that is 0 or more"));
+        }
+    }
     let kernel = args.kernel.parse().map_err(|e: sph_runtime::SphError| e.to_string())?;
     let integrator = match &args.integrator {
         Some(name) => name.parse()?,
@@ -149,6 +159,7 @@ fn launch_of(args: &RunArgs) -> Result<Launch, String> {
     settings.quiet = args.quiet;
     settings.skin = args.skin;
     settings.wall = wall;
+    settings.background_pressure = args.background_pressure;
     // δ-LES-SPH's closure, as a scheme or as EDAC's model, has the length l = 2h, not Δ.
     let closure = matches!(scheme, SchemeName::DeltaLes | SchemeName::LesSph)
         || turbulence.as_ref().is_some_and(|t| t.model == TurbulenceModel::DeltaLes);
@@ -167,6 +178,9 @@ fn launch_of(args: &RunArgs) -> Result<Launch, String> {
             vec![("turbulence".into(), t.model.to_string()), ("filter_width".into(), t.filter_width.to_string())];
     } else {
         settings.labels = vec![("turbulence".into(), "none".into()), ("filter_width".into(), "none".into())];
+    }
+    if let Some(factor) = args.background_pressure {
+        settings.labels.push(("background_pressure".into(), format!("{factor} rho0 c0^2")));
     }
     settings.title = turbulence.as_ref().map(|t| format!("{scheme}+{}", t.model));
     Ok(Launch { scheme, turbulence, settings, wall_given: args.wall.is_some() })

@@ -2,11 +2,9 @@
 //! bit for bit, its Lagrangian's energy is conserved without dissipation at the integrator's
 //! order, restarts and thread counts change nothing, the settings and errors, pinned numbers.
 
-mod common;
-
 use std::path::Path;
 
-use common::last_snapshot;
+use crate::common::{self, last_snapshot};
 use sph::driver::Summary;
 use sph::run::simulate_line;
 use sph_runtime::io::read_snapshot;
@@ -216,5 +214,30 @@ fn bad_regularised_settings_are_one_line_errors() {
     ] {
         let e = simulate_line(&format!("{line} {extra}")).unwrap_err();
         assert_eq!(e, expected);
+    }
+}
+
+#[test]
+fn msph_takes_its_background_pressure_from_the_command_line() {
+    // The survey's mSPH is the transport-velocity scheme, its parameter the background
+    // pressure p_b (here a multiple of ρ0 c0², PySPH's 1 by default): giving the default
+    // changes nothing, another value changes the run, and the other schemes refuse it.
+    let line = "sph run tgv2d --scheme tvf --nx 16 --re 100 --max-steps 10";
+    let (default, same, half) =
+        (run(line), run(&format!("{line} --background-pressure 1")), run(&format!("{line} --background-pressure 0.5")));
+    assert_eq!(default["kinetic_energy"], same["kinetic_energy"]);
+    assert_ne!(default["kinetic_energy"], half["kinetic_energy"]);
+    assert_eq!(half.label("background_pressure").unwrap(), "0.5 rho0 c0^2");
+    for (extra, expected) in [
+        (
+            "--scheme wcsph --background-pressure 1",
+            "--background-pressure is a setting of the transport-velocity schemes (edac, tvf), not of `wcsph`",
+        ),
+        (
+            "--scheme edac --background-pressure -1",
+            "--background-pressure -1: must be a multiple of ρ0 c0² that is 0 or more",
+        ),
+    ] {
+        assert_eq!(simulate_line(&format!("sph run tgv2d --nx 16 --max-steps 1 {extra}")).unwrap_err(), expected);
     }
 }

@@ -18,14 +18,15 @@
 //! Property names: `x` position, `v` velocity, `acc` acceleration dv/dt, `m` mass, `h`
 //! smoothing length, `rho` density, `arho` its rate dρ/dt, `p` pressure, `ap` its rate
 //! dp/dt, `cs` sound speed, `V` number density Σ_j W_ij (PySPH's; the volume is 1/V),
-//! `vhat` advection (transport or XSPH) velocity, `vsmooth` SPH-ε's smoothing velocity v̂ − v, `acchat` the extra acceleration of the
-//! transport velocity, `gradv` velocity gradient G_kl = ∂v_k/∂x_l, `gradrho` density
-//! gradient, `lmat` kernel-gradient correction matrix, `pavg` average neighbour pressure,
+//! `vhat` advection (transport or XSPH) velocity, `vsmooth` the regularised models'
+//! smoothing velocity v̂ − v, `acchat` the extra acceleration of the transport velocity,
+//! `gradv` velocity gradient G_kl = ∂v_k/∂x_l, `gradrho` density gradient, `lmat` kernel-gradient correction matrix, `pavg` average neighbour pressure,
 //! `shift` shifting displacement, `vshift` shifting velocity δu, `nut` eddy viscosity ν_t,
 //! `nudelta` turbulent density diffusivity ν_δ, `tau` sub-particle stress,
 //! `wall_distance` distance to the nearest wall particle; on wall particles `vg` the ghost
 //! velocity, `acc` the prescribed acceleration, `wsum` the fluid's kernel weight Σ_f W_wf;
-//! scratch sums: `nnbr`, `rho_shepard`, `w_shepard`.
+//! scratch sums: `nnbr`, `rho_shepard`, `w_shepard`, SPH-α's `alpha_sum`, `alpha_weight`
+//! and `alpha_change`.
 #![deny(missing_docs)]
 
 pub mod basic;

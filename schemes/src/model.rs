@@ -1,9 +1,9 @@
 //! How a model plugs into a scheme: the stages it runs before the scheme's rates, the term it
-//! adds to the rates group (fused there with the pressure gradient and the viscosity), the
-//! velocity that moves the particles when it is not v, the variables it integrates beside the
+//! adds to the rates group (fused there with the pressure gradient and the viscosity), a
+//! velocity that moves the particles on top of v, the variables it integrates beside the
 //! scheme's, and the stages it runs after each step. The built-in models implement it
-//! ([`crate::turbulence`], [`crate::SphEpsilon`]); so can a user's crate, whose model then goes
-//! into every built-in scheme that can take it.
+//! ([`crate::turbulence`], [`crate::Regularised`]); so can a user's crate, whose model then
+//! goes into every built-in scheme that can take it.
 
 use sph_runtime::Kernel;
 use sph_runtime::dsl::{Equation, Nothing, Stage};

@@ -230,6 +230,14 @@ pub struct RunArgs {
     /// (default 1, PySPH's p_b = ρ0 c0²).
     #[arg(long, allow_negative_numbers = true)]
     pub background_pressure: Option<f64>,
+    /// Liu et al.'s vorticity correction of strength ALPHA ≥ 0 after every step, on any
+    /// scheme (periodic boxes only: its stream function is solved by FFT).
+    #[arg(long, value_name = "ALPHA", allow_negative_numbers = true)]
+    pub vorticity_correction: Option<f64>,
+    /// Remeshed SPH: every N steps, replace the fluid particles by the nodes of a lattice of
+    /// the particle spacing, mass and momentum carried with M4′ (periodic boxes only).
+    #[arg(long, value_name = "N")]
+    pub remesh_every: Option<u64>,
     /// The condition at the case's walls: no-slip or free-slip (cases with walls only).
     #[arg(long)]
     pub wall: Option<String>,

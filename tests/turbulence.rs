@@ -1,10 +1,15 @@
 //! The eddy-viscosity models from the command line: every model on every scheme, pinned
-//! numbers, the settings, and the errors; the regularised models in [`regularised`] (one
-//! test program for both: each one more is a link of the whole library in CI).
+//! numbers, the settings, and the errors; the regularised models in [`regularised`], the
+//! vorticity correction in [`vorticity_correction`] and remeshing in [`remeshing`] (one test
+//! program for all: each one more is a link of the whole library in CI).
 
 mod common;
 #[path = "turbulence/regularised.rs"]
 mod regularised;
+#[path = "turbulence/remeshing.rs"]
+mod remeshing;
+#[path = "turbulence/vorticity_correction.rs"]
+mod vorticity_correction;
 
 use clap::Parser;
 use sph::cli::{Cli, Command, Study};

@@ -2,11 +2,11 @@
 //! (a misspelt property name in a scheme or an equation would show here), and the guide's
 //! model, which writes `nu_t`, on the library's stress, which reads `nut`.
 
-use schemes::{FluidParameters, SchemeName, Turbulence, TurbulenceModel, WallCondition};
-use sph_runtime::Tensor;
+use schemes::{FluidParameters, SchemeName, Turbulence, TurbulenceModel, VorticityCorrection, WallCondition};
 use sph_runtime::integrator::IntegratorKind;
 use sph_runtime::kernel::QuinticSpline;
 use sph_runtime::solver::TimeStep;
+use sph_runtime::{KernelKind, Tensor};
 
 /// No model, then every model with the plain and with the corrected velocity gradient.
 fn turbulence_options() -> Vec<Option<Turbulence>> {
@@ -55,6 +55,16 @@ fn the_schemes_leave_nothing_unread() {
             let unread: Vec<String> = scheme.unread_properties(&[]).iter().map(ToString::to_string).collect();
             assert!(unread.is_empty(), "{label}: {unread:?}");
         }
+    }
+}
+
+#[test]
+fn the_vorticity_correction_leaves_nothing_unread() {
+    for name in SchemeName::ALL {
+        let mut scheme = schemes::build::<2, _>(name, &parameters(), QuinticSpline, None);
+        VorticityCorrection { alpha: 0.1 }.add_to(&mut scheme, &parameters(), KernelKind::QuinticSpline);
+        let unread: Vec<String> = scheme.unread_properties(&[]).iter().map(ToString::to_string).collect();
+        assert!(unread.is_empty(), "{name} with the vorticity correction: {unread:?}");
     }
 }
 

@@ -13,6 +13,8 @@
 //! | [`gradient`] | Bonet–Lok correction matrix and corrected kernel gradient, velocity and density gradients |
 //! | [`pair_terms`] | the pair factors several of them share: the volume factor, the harmonic mean, Morris' factor |
 //! | [`walls`] | Adami's wall pressure, ghost velocity and kernel weight, the inverse state equations, the viscosities against a no-slip wall |
+//! | [`regularised`] | SPH-ε's smoothed velocity, SPH-α's implicit smoothing, their smoothing stress and continuity at v̂ |
+//! | [`vortex`] | the vorticity the viscosity took, for Liu et al.'s vorticity correction |
 //! | [`turbulence`] | eddy-viscosity models (mixing length, Smagorinsky, wall-damped Smagorinsky, WALE, σ), the SPS and Boussinesq stresses, the stress divergence and the Monaghan–Cleary–Gingold form |
 //!
 //! Property names: `x` position, `v` velocity, `acc` acceleration dv/dt, `m` mass, `h`
@@ -23,7 +25,8 @@
 //! `gradv` velocity gradient G_kl = ∂v_k/∂x_l, `gradrho` density gradient, `lmat` kernel-gradient correction matrix, `pavg` average neighbour pressure,
 //! `shift` shifting displacement, `vshift` shifting velocity δu, `nut` eddy viscosity ν_t,
 //! `nudelta` turbulent density diffusivity ν_δ, `tau` sub-particle stress,
-//! `wall_distance` distance to the nearest wall particle; on wall particles `vg` the ghost
+//! `wall_distance` distance to the nearest wall particle, `lost_vorticity` the vorticity
+//! tensor the correction restores, `viscous_acc` the laminar viscous acceleration it measures; on wall particles `vg` the ghost
 //! velocity, `acc` the prescribed acceleration, `wsum` the fluid's kernel weight Σ_f W_wf;
 //! scratch sums: `nnbr`, `rho_shepard`, `w_shepard`, SPH-α's `alpha_sum`, `alpha_weight`
 //! and `alpha_change`.
@@ -38,6 +41,7 @@ pub mod pair_terms;
 pub mod regularised;
 pub mod turbulence;
 pub mod tvf;
+pub mod vortex;
 pub mod walls;
 
 #[cfg(test)]

@@ -58,6 +58,16 @@ pub fn run<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static>(
     Group::new("test", FLUID, &[FLUID], kernel, equations).boxed().run(system, 0.0, 0.0).unwrap();
 }
 
+/// As [`run`], with the step `dt` the equations see.
+pub fn run_with_dt<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static>(
+    system: &mut System<D>,
+    kernel: K,
+    equations: E,
+    dt: f64,
+) {
+    Group::new("test", FLUID, &[FLUID], kernel, equations).boxed().run(system, 0.0, dt).unwrap();
+}
+
 /// Writes `values` (in the order the particles were given) into scalar `name`.
 pub fn set_scalar<const D: usize>(system: &mut System<D>, name: &str, values: &[f64]) {
     let set = system.particles_mut().get_mut(FLUID).unwrap();

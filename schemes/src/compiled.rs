@@ -9,10 +9,11 @@
 //! and calls into the copies compiled in this crate: the caller compiles none.
 
 use sph_runtime::KernelKind;
+use sph_runtime::dsl::Stage;
 use sph_runtime::solver::Scheme;
 use sph_runtime::with_kernel;
 
-use crate::{FluidParameters, SchemeName, Turbulence};
+use crate::{FluidParameters, SchemeName, Turbulence, VorticityCorrection};
 
 /// The dimension `D` as a type, for [`Compiled`].
 pub struct Dim<const D: usize>;
@@ -21,6 +22,13 @@ pub struct Dim<const D: usize>;
 pub trait Compiled<const D: usize> {
     /// The scheme `name` with the kernel `kernel` and the built-in model `turbulence`, if any.
     fn build(name: SchemeName, p: &FluidParameters, kernel: KernelKind, turbulence: Option<&Turbulence>) -> Scheme<D>;
+
+    /// The after-step stages of `correction` with the kernel `kernel`.
+    fn vorticity_correction(
+        correction: &VorticityCorrection,
+        p: &FluidParameters,
+        kernel: KernelKind,
+    ) -> Vec<Box<dyn Stage<D>>>;
 }
 
 impl Compiled<2> for Dim<2> {
@@ -28,12 +36,30 @@ impl Compiled<2> for Dim<2> {
     fn build(name: SchemeName, p: &FluidParameters, kernel: KernelKind, turbulence: Option<&Turbulence>) -> Scheme<2> {
         with_kernel!(kernel, |k| crate::build::<2, _>(name, p, k, turbulence))
     }
+
+    #[inline(never)]
+    fn vorticity_correction(
+        correction: &VorticityCorrection,
+        p: &FluidParameters,
+        kernel: KernelKind,
+    ) -> Vec<Box<dyn Stage<2>>> {
+        correction.stages_named::<2>(p, kernel)
+    }
 }
 
 impl Compiled<3> for Dim<3> {
     #[inline(never)]
     fn build(name: SchemeName, p: &FluidParameters, kernel: KernelKind, turbulence: Option<&Turbulence>) -> Scheme<3> {
         with_kernel!(kernel, |k| crate::build::<3, _>(name, p, k, turbulence))
+    }
+
+    #[inline(never)]
+    fn vorticity_correction(
+        correction: &VorticityCorrection,
+        p: &FluidParameters,
+        kernel: KernelKind,
+    ) -> Vec<Box<dyn Stage<3>>> {
+        correction.stages_named::<3>(p, kernel)
     }
 }
 

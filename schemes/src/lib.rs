@@ -16,6 +16,7 @@ mod parameters;
 mod regularised;
 mod turbulence;
 pub mod tvf;
+mod vorticity_correction;
 pub mod walls;
 pub mod wcsph;
 
@@ -26,6 +27,7 @@ pub use name::SchemeName;
 pub use parameters::{FluidParameters, WallCondition};
 pub use regularised::{Regularised, Smoothing};
 pub use turbulence::{EddyViscosity, FilterWidth, SubgridForce, Turbulence, TurbulenceModel};
+pub use vorticity_correction::VorticityCorrection;
 
 use equations::turbulence::{McgEddyViscosity, SubgridStressDivergence};
 use sph_runtime::Kernel;

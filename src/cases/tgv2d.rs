@@ -14,6 +14,7 @@ use sph_runtime::dsl::System;
 use sph_runtime::nnps::Domain;
 use sph_runtime::{ParticleSet, Particles, Result, Vector};
 
+use super::dissipation::enstrophy_and_model_dissipation;
 use crate::case::{Case, Finished, Fluid, History, Parameter, Rule, Value, Values};
 use crate::plot;
 
@@ -92,6 +93,11 @@ impl TaylorGreen2d {
     /// The exact decay rate b = −8π²ν of the velocity.
     pub fn decay_rate(&self) -> f64 {
         -8.0 * PI * PI * self.nu()
+    }
+
+    /// The exact enstrophy ½ ∫ ω² = 2π² U² e^{2bt} (ω = 4πU e^{bt} cos 2πx cos 2πy).
+    pub fn enstrophy(&self, t: f64) -> f64 {
+        2.0 * PI * PI * self.u * self.u * (2.0 * self.decay_rate() * t).exp()
     }
 
     /// The exact velocity.
@@ -202,11 +208,14 @@ impl Case<2> for TaylorGreen2d {
     }
 
     fn columns(&self) -> Vec<&'static str> {
-        vec!["max_velocity_exact", "l1_velocity", "l1_pressure"]
+        vec!["max_velocity_exact", "l1_velocity", "l1_pressure", "enstrophy", "enstrophy_exact"]
     }
 
     fn diagnostics(&self, system: &System<2>, t: f64) -> Result<Vec<f64>> {
-        Ok(self.errors(system.particles().get("fluid")?, t)?.to_vec())
+        let mut values = self.errors(system.particles().get("fluid")?, t)?.to_vec();
+        let [enstrophy, ..] = enstrophy_and_model_dissipation(system.domain(), system.particles())?;
+        values.extend([enstrophy, self.enstrophy(t)]);
+        Ok(values)
     }
 
     fn report(&self, run: &Finished<2>) -> std::result::Result<Vec<(String, f64)>, String> {
@@ -226,6 +235,8 @@ impl Case<2> for TaylorGreen2d {
             ("l1_velocity_error".into(), last("l1_velocity")),
             ("l1_pressure_error".into(), last("l1_pressure")),
             ("linf_decay_error".into(), linf),
+            ("enstrophy".into(), last("enstrophy")),
+            ("enstrophy_exact".into(), last("enstrophy_exact")),
         ])
     }
 }
@@ -272,6 +283,21 @@ mod tests {
         let (v, m) = (fluid.vector("v").unwrap(), fluid.scalar("m").unwrap());
         let kinetic_energy: f64 = v.iter().zip(m).map(|(v, m)| 0.5 * m * v.norm_squared()).sum();
         assert!((kinetic_energy - 0.25).abs() < 1e-12, "{kinetic_energy}");
+    }
+
+    #[test]
+    fn the_enstrophy_converges_to_the_exact_one_at_second_order() {
+        // The SPH gradient of a mode is short by O((k h)²): 9 % at 20 cells, a quarter of
+        // that at 40.
+        let error = |nx: usize| {
+            let case = TaylorGreen2d::new(nx, 100.0);
+            let mut particles = Particles::new();
+            particles.add(case.fluid_set().unwrap()).unwrap();
+            let [enstrophy, ..] = enstrophy_and_model_dissipation(&case.domain().unwrap(), &particles).unwrap();
+            (enstrophy / case.enstrophy(0.0) - 1.0).abs()
+        };
+        let (coarse, fine) = (error(20), error(40));
+        assert!(coarse < 0.1 && coarse / fine > 3.5, "errors {coarse} and {fine}");
     }
 
     #[test]

@@ -3,7 +3,8 @@
 //! driver.
 
 use clap::{Arg, ArgMatches, Args, Command, FromArgMatches};
-use schemes::{SchemeName, Turbulence, TurbulenceModel, WallCondition};
+use schemes::{SchemeName, Turbulence, TurbulenceModel, VorticityCorrection, WallCondition};
+use sph_runtime::solver::Remesh;
 
 mod restart;
 
@@ -36,6 +37,10 @@ pub struct Launch {
     pub settings: Settings,
     /// Whether `--wall` was given (an error for a case without walls).
     pub wall_given: bool,
+    /// The vorticity correction after every step, if any.
+    pub vorticity_correction: Option<VorticityCorrection>,
+    /// Remesh the fluid every this many steps, if given.
+    pub remesh_every: Option<u64>,
 }
 
 /// Why the words of `sph run` were not a run.
@@ -183,7 +188,34 @@ fn launch_of(args: &RunArgs) -> Result<Launch, String> {
         settings.labels.push(("background_pressure".into(), format!("{factor} rho0 c0^2")));
     }
     settings.title = turbulence.as_ref().map(|t| format!("{scheme}+{}", t.model));
-    Ok(Launch { scheme, turbulence, settings, wall_given: args.wall.is_some() })
+    let vorticity_correction = match args.vorticity_correction {
+        None => None,
+        Some(alpha) if alpha.is_finite() && alpha >= 0.0 => {
+            settings.labels.push(("vorticity_correction".into(), alpha.to_string()));
+            let title = settings.title.take().unwrap_or_else(|| scheme.to_string());
+            settings.title = Some(format!("{title}, vorticity correction {alpha}"));
+            Some(VorticityCorrection { alpha })
+        }
+        Some(alpha) => {
+            return Err(format!("--vorticity-correction {alpha}: the strength α must be 0 or more (0: none)"));
+        }
+    };
+    if let Some(every) = args.remesh_every {
+        if every == 0 {
+            return Err("--remesh-every 0: remeshing needs a period of at least one step".into());
+        }
+        settings.labels.push(("remesh_every".into(), every.to_string()));
+        let title = settings.title.take().unwrap_or_else(|| scheme.to_string());
+        settings.title = Some(format!("{title}, remeshed every {every}"));
+    }
+    Ok(Launch {
+        scheme,
+        turbulence,
+        settings,
+        wall_given: args.wall.is_some(),
+        vorticity_correction,
+        remesh_every: args.remesh_every,
+    })
 }
 
 /// The turbulence model of the arguments, `None` for `--turbulence none`.
@@ -276,7 +308,17 @@ where
     let parameters = driver::fluid_parameters(&fluid, case.time_step(), &settings);
     schemes::check(launch.scheme, &parameters, launch.turbulence.as_ref())?;
     let (scheme, turbulence, kernel) = (launch.scheme, launch.turbulence.as_ref(), settings.kernel);
-    driver::run(case, &settings, |p| schemes::build_named::<D>(scheme, p, kernel, turbulence))
+    let (correction, remesh_every) = (launch.vorticity_correction, launch.remesh_every);
+    driver::run(case, &settings, |p| {
+        let mut built = schemes::build_named::<D>(scheme, p, kernel, turbulence);
+        if let Some(correction) = &correction {
+            correction.add_to(&mut built, p, kernel);
+        }
+        if let Some(every) = remesh_every {
+            built.post_step.push(Box::new(Remesh::new(&p.fluid, every, p.dx)));
+        }
+        built
+    })
 }
 
 /// Runs a parsed request (on the global thread pool).

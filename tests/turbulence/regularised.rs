@@ -11,17 +11,17 @@ use sph_runtime::io::read_snapshot;
 use sph_runtime::kernel::{Kernel, QuinticSpline};
 use sph_runtime::particles::ParticleSet;
 
-fn run(line: &str) -> Summary {
+pub(crate) fn run(line: &str) -> Summary {
     simulate_line(line).unwrap_or_else(|e| panic!("{line}: {e}"))
 }
 
 /// The fluid set of the snapshot `path`.
-fn fluid(path: &Path) -> ParticleSet<2> {
+pub(crate) fn fluid(path: &Path) -> ParticleSet<2> {
     read_snapshot::<2>(path).unwrap().0.get("fluid").unwrap().clone()
 }
 
 /// The final fluid set of `line` run into `dir`.
-fn final_fluid(line: &str, dir: &Path) -> ParticleSet<2> {
+pub(crate) fn final_fluid(line: &str, dir: &Path) -> ParticleSet<2> {
     run(&format!("{line} --out {}", dir.display()));
     fluid(&last_snapshot(dir))
 }
@@ -130,7 +130,7 @@ fn the_models_energy_is_conserved_at_the_integrators_order() {
 }
 
 /// Eight significant digits.
-fn sig8(x: f64) -> String {
+pub(crate) fn sig8(x: f64) -> String {
     format!("{x:.7e}")
 }
 
@@ -162,7 +162,7 @@ fn the_models_restart_and_run_on_any_thread_count_bit_identical() {
     }
 }
 
-fn restart_and_threads(base: &str) {
+pub(crate) fn restart_and_threads(base: &str) {
     let whole = tempfile::tempdir().unwrap();
     let uninterrupted = final_fluid(base, whole.path());
     let middle = common::snapshot_at(whole.path(), 0.01);

@@ -16,8 +16,10 @@ pub mod ftle;
 pub mod gradient;
 pub mod grid;
 pub mod interpolate;
+pub mod mesh;
 pub mod probe;
 pub mod spectrum;
+pub mod stream_function;
 pub mod synthetic;
 
 pub use fit::{SlopeFit, fit_slope};

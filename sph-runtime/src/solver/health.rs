@@ -3,7 +3,7 @@
 
 use rayon::prelude::*;
 
-use crate::dsl::System;
+use crate::dsl::{LISTED_POSITION, System};
 use crate::error::{Result, SphError};
 use crate::particles::{CHEAP_PER_TASK, PropertyData, names};
 
@@ -36,10 +36,12 @@ pub fn check_motion<const D: usize>(system: &System<D>, step: u64, t: f64, dt: f
 
 /// Checks that every property of every set holds finite values only: a parallel pass over
 /// the columns, cheap next to one neighbour traversal; the first bad value is looked for only
-/// when there is one.
+/// when there is one. The neighbour search's [`LISTED_POSITION`] is its own bookkeeping, not
+/// the flow's: NaN there means "no lists built at these particles yet" (after remeshing).
 pub fn check_finite<const D: usize>(system: &System<D>, step: u64, t: f64) -> Result<()> {
     for set in system.particles().sets() {
-        let columns = set.properties().map(|(p, _)| set.data(p)).collect::<Result<Vec<_>>>()?;
+        let physical = || set.properties().filter(|(p, _)| *p != LISTED_POSITION);
+        let columns = physical().map(|(p, _)| set.data(p)).collect::<Result<Vec<_>>>()?;
         // One parallel pass over chunks of particles for all columns together.
         let n = set.len();
         let finite = (0..n.div_ceil(PARTICLES_PER_TASK)).into_par_iter().all(|k| {
@@ -53,7 +55,7 @@ pub fn check_finite<const D: usize>(system: &System<D>, step: u64, t: f64) -> Re
         if finite {
             continue;
         }
-        for (property, _) in set.properties() {
+        for (property, _) in physical() {
             if let Some((particle, value)) = first_non_finite(set.data(property)?) {
                 return Err(SphError::NonFinite {
                     step,

@@ -1,0 +1,182 @@
+//! Liu et al.'s viscosity-based vorticity correction (IEEE VR 2019), survey §2.6
+//! (2.121-2.126), `--vorticity-correction ALPHA`: after every step, the vorticity the
+//! viscosity took is found on the particles, its stream function solved, and the velocity of
+//! its curl added to v.
+//!
+//! It acts after the step, on v alone, so it goes with any scheme and any model: it is two
+//! after-step stages appended to a built scheme ([`VorticityCorrection::add_to`]), compiled
+//! once per kernel rather than once per scheme and model as a [`Model`](crate::Model) would be.
+//!
+//! 1. `lost vorticity` (fluid ← fluid): [`LostVorticity`], δω = α √R ω (2.121-2.124).
+//! 2. `vorticity correction`: the stream function of δω and the velocity of its curl
+//!    (2.125-2.126). Liu et al. sum ψ_i = Σ_j δω_j 𝒱_j G(r_ij) over all particles with the
+//!    free-space Green's function of −∇² (1/4πr in 3D, as `models.md` §7.2 corrects the
+//!    survey's 1/4πr², and −ln r/2π in 2D). In a periodic box that sum is wrong (it has no
+//!    images, and in 2D does not converge with them) and costs N²; the same Poisson problem
+//!    −∇²Ψ = δΩ is solved instead on a grid of the particle spacing by FFT
+//!    ([`StreamFunction`]), with δΩ𝒱 deposited onto it and the velocity sampled back with
+//!    M4′ ([`sph_runtime::analysis::mesh`]): N log N, and the periodic Green's function
+//!    exactly. Bounded flows, for which the free-space sum is the one to use, are refused
+//!    for now.
+//!
+//! The snapshots hold `lost_vorticity`, the δΩ restored at the last step: where the
+//! correction acts.
+
+use equations::vortex::LostVorticity;
+use sph_runtime::analysis::Grid;
+use sph_runtime::analysis::mesh::{deposit, periodic_lattice, sample};
+use sph_runtime::analysis::stream_function::StreamFunction;
+use sph_runtime::dsl::{Access, EquationInfo, Group, PairNeeds, Phase, Phases, Side, Stage, System};
+use sph_runtime::particles::names;
+use sph_runtime::solver::Scheme;
+use sph_runtime::{Kernel, KernelKind, PropertyKind, Result, SphError, Tensor, Vector, with_kernel};
+
+use crate::FluidParameters;
+
+/// The vorticity correction of strength α ≥ 0 (0 adds exactly nothing).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VorticityCorrection {
+    /// The strength α of (2.123).
+    pub alpha: f64,
+}
+
+/// The tensor δΩ = α √R Ω [`LostVorticity`] writes.
+const LOST_VORTICITY: &str = "lost_vorticity";
+
+impl VorticityCorrection {
+    /// Its two stages, with the scheme's kernel.
+    pub fn stages<const D: usize, K: Kernel<D>>(&self, p: &FluidParameters, kernel: K) -> Vec<Box<dyn Stage<D>>> {
+        let fluid = p.fluid.as_str();
+        let lost = LostVorticity { alpha: self.alpha, nu: p.nu };
+        vec![
+            Group::new("lost vorticity", fluid, &[fluid], kernel, (lost,)).boxed(),
+            Box::new(CurlOfStreamFunction { fluid: p.fluid.clone(), dx: p.dx, sources: Vec::new(), solver: None }),
+        ]
+    }
+
+    /// `scheme` with the correction after its own after-step stages, with the kernel named
+    /// by `kernel` (compiled here once per kernel and dimension).
+    pub fn add_to<const D: usize>(&self, scheme: &mut Scheme<D>, p: &FluidParameters, kernel: KernelKind)
+    where
+        crate::Dim<D>: crate::Compiled<D>,
+    {
+        scheme.post_step.extend(<crate::Dim<D> as crate::Compiled<D>>::vorticity_correction(self, p, kernel));
+    }
+
+    /// [`stages`](Self::stages) with the kernel as a value: what [`crate::Compiled`] calls.
+    pub(crate) fn stages_named<const D: usize>(
+        &self,
+        p: &FluidParameters,
+        kernel: KernelKind,
+    ) -> Vec<Box<dyn Stage<D>>> {
+        with_kernel!(kernel, |k| self.stages::<D, _>(p, k))
+    }
+}
+
+/// The stage that solves −∇²Ψ = δΩ on the periodic grid and adds v_k = −Σ_m ∂_m Ψ_km at the
+/// particles (2.125-2.126).
+struct CurlOfStreamFunction<const D: usize> {
+    fluid: String,
+    dx: f64,
+    sources: Vec<String>,
+    /// Planned at the first check, from the domain.
+    solver: Option<StreamFunction<D>>,
+}
+
+/// What the stage reads and writes, for the scheme's checks.
+const ACCESS: &[Access] = &[
+    Access {
+        phase: Phase::Reduce,
+        side: Side::Dst,
+        property: LOST_VORTICITY,
+        kind: PropertyKind::Tensor,
+        write: false,
+    },
+    Access { phase: Phase::Reduce, side: Side::Dst, property: names::MASS, kind: PropertyKind::Scalar, write: false },
+    Access {
+        phase: Phase::Reduce,
+        side: Side::Dst,
+        property: names::DENSITY,
+        kind: PropertyKind::Scalar,
+        write: false,
+    },
+    Access {
+        phase: Phase::Reduce,
+        side: Side::Dst,
+        property: names::VELOCITY,
+        kind: PropertyKind::Vector,
+        write: true,
+    },
+];
+
+impl<const D: usize> CurlOfStreamFunction<D> {
+    /// The lattice of the domain at the particle spacing.
+    fn grid(&self, system: &System<D>) -> Result<Grid<D>> {
+        periodic_lattice(system.domain(), self.dx).map_err(|reason| SphError::BadSetting {
+            what: "--vorticity-correction".into(),
+            reason: format!(
+                "the correction solves its stream function by FFT on a periodic lattice (Liu et al.'s free-space \
+                 sum for bounded flows is not built), and {reason}"
+            ),
+        })
+    }
+}
+
+impl<const D: usize> Stage<D> for CurlOfStreamFunction<D> {
+    fn name(&self) -> &str {
+        "vorticity correction"
+    }
+
+    fn destination(&self) -> &str {
+        &self.fluid
+    }
+
+    fn sources(&self) -> &[String] {
+        &self.sources
+    }
+
+    fn describe(&self) -> Vec<EquationInfo> {
+        vec![EquationInfo {
+            name: "CurlOfStreamFunction",
+            access: ACCESS,
+            pair: PairNeeds::NONE,
+            rewrites: PairNeeds::NONE,
+            phases: Phases::REDUCE,
+        }]
+    }
+
+    fn check(&self, system: &mut System<D>) -> Result<()> {
+        self.grid(system)?;
+        let set = system.particles().get(&self.fluid)?;
+        set.tensor(LOST_VORTICITY)?;
+        set.scalar(names::MASS)?;
+        set.scalar(names::DENSITY)?;
+        Ok(())
+    }
+
+    fn run(&mut self, system: &mut System<D>, _: f64, _: f64) -> Result<()> {
+        if self.solver.is_none() {
+            self.solver = Some(StreamFunction::new(self.grid(system)?)?);
+        }
+        let solver = self.solver.as_ref().expect("planned above");
+        let grid = solver.grid();
+        let set = system.particles().get(&self.fluid)?;
+        let (x, m, rho) = (set.vector(names::POSITION)?, set.scalar(names::MASS)?, set.scalar(names::DENSITY)?);
+        let cell = grid.cell_volume();
+        // δΩ 𝒱 per cell volume: the nodes get the vorticity's density.
+        let amounts: Vec<Tensor<D>> = set
+            .tensor(LOST_VORTICITY)?
+            .iter()
+            .zip(m.iter().zip(rho))
+            .map(|(w, (m, rho))| w * (m / rho / cell))
+            .collect();
+        let nodes = deposit(grid, x, &amounts, Tensor::zeros())?;
+        let velocity = solver.velocity(&nodes)?;
+        let correction = sample(grid, &velocity, x, Vector::zeros())?;
+        let set = system.particles_mut().get_mut(&self.fluid)?;
+        for (v, dv) in set.vector_mut(names::VELOCITY)?.iter_mut().zip(&correction) {
+            *v += dv;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,325 @@
+//! Remeshing (remeshed SPH: Chaniotis, Poulikakos & Koumoutsakos 2002,
+//! doi:10.1006/jcph.2002.7152; Obeidat & Bordas 2018; survey §2.6): every N steps the
+//! particles of a set are replaced by the nodes of a lattice of the particle spacing that
+//! carry mass, with M4′ ([`crate::analysis::mesh`]):
+//!
+//! - the mass of node g is m_g = Σ_p m_p W_gp, W_gp = Π_a M4′((x_g − x_p)_a/Δ), so the total
+//!   is kept to round-off;
+//! - every other property q (velocity, density, pressure, a model's states) is carried by the
+//!   mass: q_g = Σ_p m_p q_p W_gp / m_g, so the momentum Σ m v is kept to round-off, and a
+//!   property with the same value at every particle (a constant h, a uniform flow) keeps it
+//!   exactly;
+//! - the new particles sit at the nodes, in the lattice's order (x fastest).
+//!
+//! The number of particles is that of the nodes that carry mass, so a set can grow or shrink
+//! (in a periodic box filled with fluid every node does, and the count is the lattice's).
+//! The new particles are real ones ([`Tag::Real`](crate::Tag::Real)). M4′ has negative
+//! lobes: beyond a free edge of the fluid the first row of nodes gets a negative mass, and is
+//! dropped with the nodes no particle reaches, so that only there the mass is not kept.
+//! The domain must be periodic along every axis for now: a bounded box needs the lattice to
+//! stop at its walls (with the nodes beyond them dropped), which is not built.
+//!
+//! The steps since the last remeshing are a constant of the set, [`STEPS_SINCE_REMESH`], so
+//! that a snapshot holds them and a restart remeshes at the steps the first run did; the
+//! positions the neighbour lists were built at ([`LISTED_POSITION`]) are voided, so the
+//! next list is built afresh for the new particles.
+
+use crate::analysis::Grid;
+use crate::analysis::mesh::{Amount, deposit, periodic_lattice};
+use crate::dsl::{EquationInfo, LISTED_POSITION, Stage, System};
+use crate::error::{Result, SphError};
+use crate::particles::{ParticleSet, PropertyData, names};
+use crate::types::{Tensor, Vector};
+
+/// The set constant that counts the steps since the last remeshing.
+pub const STEPS_SINCE_REMESH: &str = "steps_since_remesh";
+
+/// Nodes whose mass is below this fraction of the mean particle mass are dropped: they lie
+/// beyond the fluid's reach (M4′ reaches 2Δ).
+const EMPTY_NODE: f64 = 1e-9;
+
+/// The after-step stage that remeshes the set `set` onto a lattice of spacing `dx` every
+/// `every` steps.
+pub struct Remesh<const D: usize> {
+    name: String,
+    set: String,
+    every: u64,
+    dx: f64,
+}
+
+impl<const D: usize> Remesh<D> {
+    /// Remeshes `set` onto the lattice of spacing `dx` every `every` (≥ 1) steps.
+    pub fn new(set: &str, every: u64, dx: f64) -> Self {
+        Remesh { name: format!("{set} remeshing"), set: set.into(), every, dx }
+    }
+
+    /// The lattice: the domain, periodic along every axis, in cells of about `dx`.
+    fn grid(&self, system: &System<D>) -> Result<Grid<D>> {
+        let refuse = |reason: String| SphError::BadSetting { what: "--remesh-every".into(), reason };
+        if self.every == 0 {
+            return Err(refuse("0 steps: remeshing needs a period of at least one step".into()));
+        }
+        periodic_lattice(system.domain(), self.dx).map_err(|reason| {
+            refuse(format!(
+                "remeshing needs a periodic lattice for now (a bounded box needs one that stops at its walls, which \
+                 is not built), and {reason}"
+            ))
+        })
+    }
+}
+
+impl<const D: usize> Stage<D> for Remesh<D> {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn destination(&self) -> &str {
+        &self.set
+    }
+
+    fn sources(&self) -> &[String] {
+        &[]
+    }
+
+    fn describe(&self) -> Vec<EquationInfo> {
+        Vec::new()
+    }
+
+    fn check(&self, system: &mut System<D>) -> Result<()> {
+        self.grid(system)?;
+        system.particles().get(&self.set)?.scalar(names::MASS)?;
+        Ok(())
+    }
+
+    fn run(&mut self, system: &mut System<D>, _: f64, _: f64) -> Result<()> {
+        let set = system.particles_mut().get_mut(&self.set)?;
+        let steps = set.constant(STEPS_SINCE_REMESH).and_then(|c| c.first().copied()).unwrap_or(0.0) as u64 + 1;
+        if steps < self.every {
+            set.set_constant(STEPS_SINCE_REMESH, vec![steps as f64]);
+            return Ok(());
+        }
+        set.set_constant(STEPS_SINCE_REMESH, vec![0.0]);
+        let grid = self.grid(system)?;
+        let set = system.particles_mut().get_mut(&self.set)?;
+        remesh(set, &grid)?;
+        system.update_neighbours()
+    }
+}
+
+/// Replaces the particles of `set` by the nodes of `grid` that carry mass (module doc).
+pub fn remesh<const D: usize>(set: &mut ParticleSet<D>, grid: &Grid<D>) -> Result<()> {
+    let x = set.vector(names::POSITION)?.to_vec();
+    let m = set.scalar(names::MASS)?.to_vec();
+    if m.is_empty() {
+        return Ok(());
+    }
+    let nodes = deposit(grid, &x, &m, 0.0)?;
+    let mean = m.iter().sum::<f64>() / m.len() as f64;
+    let kept: Vec<usize> = (0..grid.len()).filter(|&g| nodes[g] > EMPTY_NODE * mean).collect();
+    let mass: Vec<f64> = kept.iter().map(|&g| nodes[g]).collect();
+    let carry = |values: &PropertyData<D>| -> Result<PropertyData<D>> {
+        fn by_mass<const D: usize, T: Amount + PartialEq>(
+            grid: &Grid<D>,
+            x: &[Vector<D>],
+            m: &[f64],
+            values: &[T],
+            nodes: &[f64],
+            kept: &[usize],
+            zero: T,
+        ) -> Result<Vec<T>> {
+            if let Some(first) = values.first()
+                && values.iter().all(|v| v == first)
+            {
+                return Ok(vec![*first; kept.len()]);
+            }
+            let weighted: Vec<T> = values.iter().zip(m).map(|(q, m)| *q * *m).collect();
+            let sums = deposit(grid, x, &weighted, zero)?;
+            Ok(kept.iter().map(|&g| sums[g] * (1.0 / nodes[g])).collect())
+        }
+        Ok(match values {
+            PropertyData::Scalar(q) => PropertyData::Scalar(by_mass(grid, &x, &m, q, &nodes, &kept, 0.0)?),
+            PropertyData::Vector(q) => PropertyData::Vector(by_mass(grid, &x, &m, q, &nodes, &kept, Vector::zeros())?),
+            PropertyData::Tensor(q) => PropertyData::Tensor(by_mass(grid, &x, &m, q, &nodes, &kept, Tensor::zeros())?),
+        })
+    };
+    let mut columns = Vec::new();
+    let names: Vec<String> = set.properties().map(|(name, _)| name.to_string()).collect();
+    for name in names {
+        let column = match name.as_str() {
+            names::POSITION => PropertyData::Vector(kept.iter().map(|&g| grid.point_linear(g)).collect()),
+            names::MASS => PropertyData::Scalar(mass.clone()),
+            // Void: the next neighbour list is built afresh.
+            LISTED_POSITION => PropertyData::Vector(vec![Vector::repeat(f64::NAN); kept.len()]),
+            _ => carry(set.data(&name)?)?,
+        };
+        columns.push((name, column));
+    }
+    let len = set.len();
+    if kept.len() > len {
+        set.add_particles(kept.len() - len);
+    } else if kept.len() < len {
+        set.remove_particles(&(kept.len()..len).collect::<Vec<_>>())?;
+    }
+    set.tags_mut().fill(crate::particles::Tag::Real);
+    for (name, column) in columns {
+        match column {
+            PropertyData::Scalar(values) => set.set_scalar(&name, values)?,
+            PropertyData::Vector(values) => set.set_vector(&name, values)?,
+            PropertyData::Tensor(values) => set.set_tensor(&name, values)?,
+        };
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::synthetic::jittered_lattice;
+    use crate::nnps::Domain;
+    use crate::particles::{Particles, PropertyKind};
+    use std::f64::consts::PI;
+
+    /// A set of equal masses at `x`, with velocity `v` of x, ρ = 1 and h = dx.
+    fn fluid(x: Vec<Vector<2>>, dx: f64, v: impl Fn(&Vector<2>) -> Vector<2>) -> ParticleSet<2> {
+        let n = x.len();
+        let mut set = ParticleSet::new("fluid", n);
+        let velocity: Vec<Vector<2>> = x.iter().map(v).collect();
+        set.set_vector("x", x).unwrap();
+        set.set_vector("v", velocity).unwrap();
+        set.set_scalar("m", vec![dx * dx; n]).unwrap();
+        set.set_scalar("rho", vec![1.0; n]).unwrap();
+        set.set_scalar("h", vec![dx; n]).unwrap();
+        set
+    }
+
+    fn totals(set: &ParticleSet<2>) -> (f64, Vector<2>) {
+        let (m, v) = (set.scalar("m").unwrap(), set.vector("v").unwrap());
+        (m.iter().sum(), m.iter().zip(v).map(|(m, v)| v * *m).sum())
+    }
+
+    #[test]
+    fn mass_and_momentum_are_kept_to_round_off() {
+        let n = 16;
+        let dx = 1.0 / n as f64;
+        let x = jittered_lattice::<2>(n, Vector::zeros(), 1.0, 0.5, 5).unwrap();
+        let mut set = fluid(x, dx, |p| Vector::<2>::new((7.0 * p.y).sin() + 0.3, p.x * p.x - 0.2));
+        // Unequal masses.
+        for (k, m) in set.scalar_mut("m").unwrap().iter_mut().enumerate() {
+            *m *= 1.0 + 0.3 * ((k * 37 % 11) as f64 / 11.0);
+        }
+        let (mass, momentum) = totals(&set);
+        remesh(&mut set, &Grid::<2>::cube(n, 0.0, 1.0, true).unwrap()).unwrap();
+        let (after_mass, after_momentum) = totals(&set);
+        assert_eq!(set.len(), n * n);
+        assert!((after_mass / mass - 1.0).abs() < 1e-14, "{mass} → {after_mass}");
+        assert!((after_momentum - momentum).norm() < 1e-14 * mass, "{momentum} → {after_momentum}");
+    }
+
+    #[test]
+    fn a_uniform_flow_is_unchanged_exactly() {
+        let n = 12;
+        let dx = 1.0 / n as f64;
+        let x = jittered_lattice::<2>(n, Vector::zeros(), 1.0, 0.5, 2).unwrap();
+        let uniform = Vector::<2>::new(0.4, -1.1);
+        let mut set = fluid(x, dx, |_| uniform);
+        remesh(&mut set, &Grid::<2>::cube(n, 0.0, 1.0, true).unwrap()).unwrap();
+        assert!(set.vector("v").unwrap().iter().all(|v| *v == uniform));
+        assert!(set.scalar("h").unwrap().iter().all(|h| *h == dx));
+        assert!(set.scalar("rho").unwrap().iter().all(|rho| *rho == 1.0));
+    }
+
+    #[test]
+    fn a_smooth_field_is_carried_with_third_order_error() {
+        // Particles on a lattice shifted off the nodes carry q; the nodes' values against q
+        // there: the error falls by 2³ when Δ halves (M4′ reproduces quadratics).
+        let q = |p: &Vector<2>| (2.0 * PI * p.x).sin() * (2.0 * PI * p.y).cos();
+        let error = |n: usize| {
+            let dx = 1.0 / n as f64;
+            let shift = Vector::<2>::new(0.3 * dx, 0.6 * dx);
+            let x: Vec<Vector<2>> =
+                (0..n * n).map(|k| Vector::<2>::new((k % n) as f64, (k / n) as f64) * dx + shift).collect();
+            let mut set = fluid(x, dx, |_| Vector::zeros());
+            let values: Vec<f64> = set.vector("x").unwrap().iter().map(q).collect();
+            set.set_scalar("q", values).unwrap();
+            remesh(&mut set, &Grid::<2>::cube(n, 0.0, 1.0, true).unwrap()).unwrap();
+            let (x, values) = (set.vector("x").unwrap(), set.scalar("q").unwrap());
+            x.iter().zip(values).map(|(x, v)| (v - q(x)).abs()).fold(0.0, f64::max)
+        };
+        let (coarse, fine) = (error(16), error(32));
+        assert!(coarse / fine > 7.0, "errors {coarse:e} and {fine:e}: order {:.2}", (coarse / fine).log2());
+    }
+
+    #[test]
+    fn a_strip_of_fluid_remeshes_to_the_nodes_it_reaches() {
+        // Fluid in 0.25 ≤ y < 0.5 of a periodic box: the nodes within 2Δ of it carry mass,
+        // the others are dropped, and the set shrinks to them. The row of nodes just beyond
+        // each edge gets M4′'s negative lobe, a negative mass, and is dropped too: the mass
+        // kept is the total less that (why bounded and free-surface flows are not remeshed
+        // yet).
+        let n = 16;
+        let dx = 1.0 / n as f64;
+        let x: Vec<Vector<2>> = jittered_lattice::<2>(n, Vector::zeros(), 1.0, 0.0, 1)
+            .unwrap()
+            .into_iter()
+            .filter(|p| (0.25..0.5).contains(&p.y))
+            .collect();
+        let count = x.len();
+        let mut set = fluid(x, dx, |_| Vector::<2>::new(1.0, 0.0));
+        set.add_property("extra", PropertyKind::Tensor).unwrap();
+        let (mass, _) = totals(&set);
+        let grid = Grid::<2>::cube(n, 0.0, 1.0, true).unwrap();
+        let nodes = deposit(&grid, set.vector("x").unwrap(), set.scalar("m").unwrap(), 0.0).unwrap();
+        let negative: f64 = nodes.iter().filter(|&&m| m <= EMPTY_NODE * dx * dx).sum();
+        assert!(negative < 0.0);
+        remesh(&mut set, &grid).unwrap();
+        let y: Vec<f64> = set.vector("x").unwrap().iter().map(|p| p.y).collect();
+        assert!(set.len() > count && set.len() < n * n, "{count} particles → {}", set.len());
+        assert!(y.iter().all(|y| (0.25 - 2.0 * dx..0.5 + 2.0 * dx).contains(y)));
+        assert!((totals(&set).0 - (mass - negative)).abs() < 1e-14 * mass);
+        assert_eq!(set.tensor("extra").unwrap().len(), set.len());
+    }
+
+    fn system(set: ParticleSet<2>, periodic: bool) -> System<2> {
+        let mut particles = Particles::new();
+        particles.add(set).unwrap();
+        let domain = Domain::new(Vector::zeros(), Vector::repeat(1.0), [periodic; 2]).unwrap();
+        System::new(particles, domain, 3.0).unwrap()
+    }
+
+    #[test]
+    fn the_stage_remeshes_every_n_steps_and_counts_in_the_set() {
+        let n = 8;
+        let dx = 1.0 / n as f64;
+        let x = jittered_lattice::<2>(n, Vector::zeros(), 1.0, 0.5, 9).unwrap();
+        let mut sys = system(fluid(x.clone(), dx, |_| Vector::zeros()), true);
+        let mut stage = Remesh::<2>::new("fluid", 3, dx);
+        stage.check(&mut sys).unwrap();
+        let on_nodes = |sys: &System<2>| {
+            sys.particles()
+                .get("fluid")
+                .unwrap()
+                .vector("x")
+                .unwrap()
+                .iter()
+                .all(|p| p.iter().all(|c| ((c / dx) - (c / dx).round()).abs() < 1e-12))
+        };
+        for step in 1..=3 {
+            stage.run(&mut sys, 0.0, 0.0).unwrap();
+            let count = sys.particles().get("fluid").unwrap().constant(STEPS_SINCE_REMESH).unwrap()[0];
+            assert_eq!((count, on_nodes(&sys)), if step < 3 { (step as f64, false) } else { (0.0, true) });
+        }
+    }
+
+    #[test]
+    fn bad_settings_are_errors_that_say_why() {
+        let x = jittered_lattice::<2>(8, Vector::zeros(), 1.0, 0.0, 1).unwrap();
+        let mut bounded = system(fluid(x.clone(), 0.125, |_| Vector::zeros()), false);
+        let e = Remesh::<2>::new("fluid", 5, 0.125).check(&mut bounded).unwrap_err().to_string();
+        assert!(e.contains("not periodic along every axis"), "{e}");
+        let mut periodic = system(fluid(x, 0.125, |_| Vector::zeros()), true);
+        let e = Remesh::<2>::new("fluid", 0, 0.125).check(&mut periodic).unwrap_err().to_string();
+        assert!(e.contains("at least one step"), "{e}");
+        let e = Remesh::<2>::new("fluid", 1, 0.5).check(&mut periodic).unwrap_err().to_string();
+        assert!(e.contains("at least 4"), "{e}");
+    }
+}

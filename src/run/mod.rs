@@ -292,6 +292,13 @@ where
     if launch.wall_given && fluid.solids.is_empty() {
         return Err(format!("--wall: the case `{}` has no walls", case.name()));
     }
+    if launch.remesh_every.is_some() && !fluid.solids.is_empty() {
+        return Err(format!(
+            "--remesh-every: the case `{}` has walls or bodies, and the lattice would put fluid particles inside them \
+             (remeshing takes flows without solids for now)",
+            case.name()
+        ));
+    }
     if let Some(t) = &launch.turbulence
         && t.model == TurbulenceModel::WallSmagorinsky
         && fluid.solids.is_empty()

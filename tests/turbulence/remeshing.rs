@@ -43,7 +43,11 @@ fn every_scheme_takes_remeshing_and_twenty_steps_are_pinned() {
 fn bad_remeshing_settings_are_one_line_errors() {
     let e = simulate_line("sph run tgv2d --nx 16 --max-steps 1 --remesh-every 0").unwrap_err();
     assert_eq!(e, "--remesh-every 0: remeshing needs a period of at least one step");
+    // (A domain that is not periodic is refused by the stage: `sph-runtime`'s remesh tests.)
     let e = simulate_line("sph run cavity --nx 16 --max-steps 1 --remesh-every 1").unwrap_err();
-    assert!(e.starts_with("--remesh-every: remeshing needs a periodic lattice for now"), "{e}");
-    assert!(e.ends_with("not periodic along every axis"), "{e}");
+    assert_eq!(
+        e,
+        "--remesh-every: the case `cavity` has walls or bodies, and the lattice would put fluid particles inside \
+         them (remeshing takes flows without solids for now)"
+    );
 }

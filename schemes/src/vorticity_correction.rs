@@ -50,7 +50,7 @@ impl VorticityCorrection {
         let lost = LostVorticity { alpha: self.alpha, nu: p.nu };
         vec![
             Group::new("lost vorticity", fluid, &[fluid], kernel, (lost,)).boxed(),
-            Box::new(CurlOfStreamFunction { fluid: p.fluid.clone(), dx: p.dx, sources: Vec::new(), solver: None }),
+            Box::new(CurlOfStreamFunction { fluid: p.fluid.clone(), dx: p.dx, solver: None }),
         ]
     }
 
@@ -78,7 +78,6 @@ impl VorticityCorrection {
 struct CurlOfStreamFunction<const D: usize> {
     fluid: String,
     dx: f64,
-    sources: Vec<String>,
     /// Planned at the first check, from the domain.
     solver: Option<StreamFunction<D>>,
 }
@@ -132,7 +131,7 @@ impl<const D: usize> Stage<D> for CurlOfStreamFunction<D> {
     }
 
     fn sources(&self) -> &[String] {
-        &self.sources
+        &[]
     }
 
     fn describe(&self) -> Vec<EquationInfo> {

@@ -115,47 +115,73 @@ pub fn deposit<const D: usize, T: Amount>(
     amounts: &[T],
     zero: T,
 ) -> Result<Vec<T>> {
-    check(grid, positions.len(), amounts.len(), "M4′ deposit")?;
-    // The particles by cell (a counting sort, stable: each cell's particles in index order).
-    let cells: Vec<([usize; D], [f64; D])> = positions.par_iter().map(|x| cell(grid, x)).collect();
-    let mut start = vec![0usize; grid.len() + 1];
-    for (index, _) in &cells {
-        start[grid.linear(*index) + 1] += 1;
+    Deposit::new(grid, positions)?.of(amounts, zero)
+}
+
+/// The particles at `positions` binned by the cells of a periodic grid, once, for the
+/// deposit of several amounts of the same particles ([`deposit`] is one of them).
+pub struct Deposit<'a, const D: usize> {
+    grid: &'a Grid<D>,
+    /// Each particle's cell and its offset in it.
+    cells: Vec<([usize; D], [f64; D])>,
+    /// The particles of cell c are `order[start[c]..start[c + 1]]`, in index order.
+    start: Vec<usize>,
+    order: Vec<usize>,
+}
+
+impl<'a, const D: usize> Deposit<'a, D> {
+    /// Bins `positions` on `grid` (periodic, at least 4 nodes per axis).
+    pub fn new(grid: &'a Grid<D>, positions: &[Vector<D>]) -> Result<Self> {
+        check(grid, positions.len(), positions.len(), "M4′ deposit")?;
+        // A counting sort, stable: each cell's particles in index order.
+        let cells: Vec<([usize; D], [f64; D])> = positions.par_iter().map(|x| cell(grid, x)).collect();
+        let mut start = vec![0usize; grid.len() + 1];
+        for (index, _) in &cells {
+            start[grid.linear(*index) + 1] += 1;
+        }
+        for c in 0..grid.len() {
+            start[c + 1] += start[c];
+        }
+        let mut next = start.clone();
+        let mut order = vec![0usize; positions.len()];
+        for (p, (index, _)) in cells.iter().enumerate() {
+            let c = grid.linear(*index);
+            order[next[c]] = p;
+            next[c] += 1;
+        }
+        Ok(Deposit { grid, cells, start, order })
     }
-    for c in 0..grid.len() {
-        start[c + 1] += start[c];
-    }
-    let mut next = start.clone();
-    let mut order = vec![0usize; positions.len()];
-    for (p, (index, _)) in cells.iter().enumerate() {
-        let c = grid.linear(*index);
-        order[next[c]] = p;
-        next[c] += 1;
-    }
-    // A particle in cell g + o (o ∈ {−2, …, 1}) at offset f is (o + f) Δ from node g.
-    let stencil = stencil::<D>(-2);
-    let n = grid.shape();
-    Ok((0..grid.len())
-        .into_par_iter()
-        .map(|node| {
-            let g = grid.multi(node);
-            let mut sum = zero;
-            for o in &stencil {
-                let c = grid.linear(wrapped(n, g, o));
-                for &p in &order[start[c]..start[c + 1]] {
-                    let f = &cells[p].1;
-                    let mut w = 1.0;
-                    for a in 0..D {
-                        w *= m4_prime(o[a] as f64 + f[a]);
-                    }
-                    if w != 0.0 {
-                        sum += amounts[p] * w;
+
+    /// The amounts `amounts` of the binned particles spread onto the nodes (module doc);
+    /// `zero` is the empty amount.
+    pub fn of<T: Amount>(&self, amounts: &[T], zero: T) -> Result<Vec<T>> {
+        let (grid, cells, start, order) = (self.grid, &self.cells, &self.start, &self.order);
+        check(grid, cells.len(), amounts.len(), "M4′ deposit")?;
+        // A particle in cell g + o (o ∈ {−2, …, 1}) at offset f is (o + f) Δ from node g.
+        let stencil = stencil::<D>(-2);
+        let n = grid.shape();
+        Ok((0..grid.len())
+            .into_par_iter()
+            .map(|node| {
+                let g = grid.multi(node);
+                let mut sum = zero;
+                for o in &stencil {
+                    let c = grid.linear(wrapped(n, g, o));
+                    for &p in &order[start[c]..start[c + 1]] {
+                        let f = &cells[p].1;
+                        let mut w = 1.0;
+                        for a in 0..D {
+                            w *= m4_prime(o[a] as f64 + f[a]);
+                        }
+                        if w != 0.0 {
+                            sum += amounts[p] * w;
+                        }
                     }
                 }
-            }
-            sum
-        })
-        .collect())
+                sum
+            })
+            .collect())
+    }
 }
 
 /// The nodal field `field` of the periodic `grid` (storage order, x fastest) at `positions`,

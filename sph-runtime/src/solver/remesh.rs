@@ -25,7 +25,7 @@
 //! next list is built afresh for the new particles.
 
 use crate::analysis::Grid;
-use crate::analysis::mesh::{Amount, deposit, periodic_lattice};
+use crate::analysis::mesh::{Amount, Deposit, periodic_lattice};
 use crate::dsl::{EquationInfo, LISTED_POSITION, Stage, System};
 use crate::error::{Result, SphError};
 use crate::particles::{ParticleSet, PropertyData, names};
@@ -113,14 +113,15 @@ pub fn remesh<const D: usize>(set: &mut ParticleSet<D>, grid: &Grid<D>) -> Resul
     if m.is_empty() {
         return Ok(());
     }
-    let nodes = deposit(grid, &x, &m, 0.0)?;
+    // Binned once for the mass and every property.
+    let deposit = Deposit::new(grid, &x)?;
+    let nodes = deposit.of(&m, 0.0)?;
     let mean = m.iter().sum::<f64>() / m.len() as f64;
     let kept: Vec<usize> = (0..grid.len()).filter(|&g| nodes[g] > EMPTY_NODE * mean).collect();
     let mass: Vec<f64> = kept.iter().map(|&g| nodes[g]).collect();
     let carry = |values: &PropertyData<D>| -> Result<PropertyData<D>> {
         fn by_mass<const D: usize, T: Amount + PartialEq>(
-            grid: &Grid<D>,
-            x: &[Vector<D>],
+            deposit: &Deposit<D>,
             m: &[f64],
             values: &[T],
             nodes: &[f64],
@@ -133,13 +134,13 @@ pub fn remesh<const D: usize>(set: &mut ParticleSet<D>, grid: &Grid<D>) -> Resul
                 return Ok(vec![*first; kept.len()]);
             }
             let weighted: Vec<T> = values.iter().zip(m).map(|(q, m)| *q * *m).collect();
-            let sums = deposit(grid, x, &weighted, zero)?;
+            let sums = deposit.of(&weighted, zero)?;
             Ok(kept.iter().map(|&g| sums[g] * (1.0 / nodes[g])).collect())
         }
         Ok(match values {
-            PropertyData::Scalar(q) => PropertyData::Scalar(by_mass(grid, &x, &m, q, &nodes, &kept, 0.0)?),
-            PropertyData::Vector(q) => PropertyData::Vector(by_mass(grid, &x, &m, q, &nodes, &kept, Vector::zeros())?),
-            PropertyData::Tensor(q) => PropertyData::Tensor(by_mass(grid, &x, &m, q, &nodes, &kept, Tensor::zeros())?),
+            PropertyData::Scalar(q) => PropertyData::Scalar(by_mass(&deposit, &m, q, &nodes, &kept, 0.0)?),
+            PropertyData::Vector(q) => PropertyData::Vector(by_mass(&deposit, &m, q, &nodes, &kept, Vector::zeros())?),
+            PropertyData::Tensor(q) => PropertyData::Tensor(by_mass(&deposit, &m, q, &nodes, &kept, Tensor::zeros())?),
         })
     };
     let mut columns = Vec::new();
@@ -174,6 +175,7 @@ pub fn remesh<const D: usize>(set: &mut ParticleSet<D>, grid: &Grid<D>) -> Resul
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::analysis::mesh::deposit;
     use crate::analysis::synthetic::jittered_lattice;
     use crate::nnps::Domain;
     use crate::particles::{Particles, PropertyKind};

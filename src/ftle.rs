@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use sph_runtime::analysis::ftle::{deformation_gradient, ftle_field};
 use sph_runtime::io::{SolverInfo, read_layout, read_snapshot, write_snapshot};
 use sph_runtime::nnps::NeighbourSearch;
-use sph_runtime::{Kernel, KernelKind, ParticleSet, Particles, with_kernel};
+use sph_runtime::{Kernel, KernelKind, ParticleSet, Particles, with_kernel_or_any};
 
 use crate::cli::FtleArgs;
 use crate::plot;
@@ -62,8 +62,8 @@ pub fn ftle(args: &FtleArgs) -> Result<FtleSummary, String> {
     }
     let (layout, _) = read_layout(&from.0).map_err(|e| e.to_string())?;
     match layout.dimension {
-        2 => with_kernel!(kernel, |k| ftle_of::<2, _>(args, &from, &to, k)),
-        3 => with_kernel!(kernel, |k| ftle_of::<3, _>(args, &from, &to, k)),
+        2 => with_kernel_or_any!(kernel, |k| ftle_of::<2, _>(args, &from, &to, k)),
+        3 => with_kernel_or_any!(kernel, |k| ftle_of::<3, _>(args, &from, &to, k)),
         d => Err(format!("{}: a {d}D snapshot; FTLE is computed in 2D and 3D", from.0.display())),
     }
 }

@@ -13,7 +13,7 @@ use sph_runtime::analysis::interpolate::{Method, ParticleField, interpolate};
 use sph_runtime::analysis::spectrum::{EnergySpectrum, energy_spectrum, kernel_wavenumber};
 use sph_runtime::io::{read_layout, read_snapshot};
 use sph_runtime::solver::first_non_finite;
-use sph_runtime::{Kernel, KernelKind, Vector, with_kernel};
+use sph_runtime::{Kernel, KernelKind, Vector, with_kernel_or_any};
 
 use crate::cli::SpectrumArgs;
 use crate::plot;
@@ -68,8 +68,8 @@ pub fn spectrum(args: &SpectrumArgs) -> Result<SpectrumSummary, String> {
     let file = snapshot_of(&args.path)?;
     let (layout, _) = read_layout(&file).map_err(|e| e.to_string())?;
     match layout.dimension {
-        2 => with_kernel!(kernel, |k| spectrum_of::<2, _>(args, &file, method, k)),
-        3 => with_kernel!(kernel, |k| spectrum_of::<3, _>(args, &file, method, k)),
+        2 => with_kernel_or_any!(kernel, |k| spectrum_of::<2, _>(args, &file, method, k)),
+        3 => with_kernel_or_any!(kernel, |k| spectrum_of::<3, _>(args, &file, method, k)),
         d => Err(format!("{}: a {d}D snapshot; spectra are computed in 2D and 3D", file.display())),
     }
 }

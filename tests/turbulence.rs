@@ -298,7 +298,9 @@ fn the_regularised_study_compares_two_resolutions_and_reports_refusals() {
     assert_eq!(summary("tgv2d-re1e4-nx32/delta-plus+sph-eps@epsilon=0.5")["epsilon"], "0.5");
     let table = std::fs::read_to_string(dir.join("table.md")).unwrap();
     assert!(
-        table.contains("| wcsph@remesh-every=1 | failed: --remesh-every: the case `driven-box` has walls or bodies"),
+        table.contains(
+            "| wcsph@remesh-every=1 | failed: --remesh-every: the case `driven-box` has bodies or walls that are not"
+        ),
         "{table}"
     );
     assert!(table.contains("### tgv2d, Re = 1e4: every run at nx = 16 against delta-plus at nx = 32"), "{table}");

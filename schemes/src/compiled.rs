@@ -6,12 +6,16 @@
 //! code between crates). A program that picks the scheme, kernel and model at run time
 //! reaches every scheme × 6 kernels × its models, and compiling that for two dimensions, and
 //! again for its unit tests, doubled the build. [`build_named`] takes the kernel as a value
-//! and calls into the copies compiled in this crate: the caller compiles none.
+//! and calls into the copies compiled in this crate: the caller compiles none. And each
+//! scheme is compiled with two kernels only ([`with_kernel_or_any!`]): the quintic spline,
+//! every case's default, and [`AnyKernel`](sph_runtime::kernel::AnyKernel) for the other
+//! five (same bits; a branch per kernel evaluation). With six copies this crate was most of
+//! the build (the figures are in `docs/ARCHITECTURE.md`).
 
 use sph_runtime::KernelKind;
 use sph_runtime::dsl::Stage;
 use sph_runtime::solver::Scheme;
-use sph_runtime::with_kernel;
+use sph_runtime::with_kernel_or_any;
 
 use crate::{FluidParameters, SchemeName, Turbulence, VorticityCorrection};
 
@@ -34,7 +38,7 @@ pub trait Compiled<const D: usize> {
 impl Compiled<2> for Dim<2> {
     #[inline(never)]
     fn build(name: SchemeName, p: &FluidParameters, kernel: KernelKind, turbulence: Option<&Turbulence>) -> Scheme<2> {
-        with_kernel!(kernel, |k| crate::build::<2, _>(name, p, k, turbulence))
+        with_kernel_or_any!(kernel, |k| crate::build::<2, _>(name, p, k, turbulence))
     }
 
     #[inline(never)]
@@ -50,7 +54,7 @@ impl Compiled<2> for Dim<2> {
 impl Compiled<3> for Dim<3> {
     #[inline(never)]
     fn build(name: SchemeName, p: &FluidParameters, kernel: KernelKind, turbulence: Option<&Turbulence>) -> Scheme<3> {
-        with_kernel!(kernel, |k| crate::build::<3, _>(name, p, k, turbulence))
+        with_kernel_or_any!(kernel, |k| crate::build::<3, _>(name, p, k, turbulence))
     }
 
     #[inline(never)]

@@ -19,20 +19,22 @@
 //!    same Poisson problem −∇²Ψ = δΩ is solved instead on a grid of the particle spacing by
 //!    FFT ([`StreamFunction`]), with δΩ𝒱 deposited onto it and the velocity sampled back with
 //!    M4′ ([`sph_runtime::analysis::mesh`]): N log N, and the periodic Green's function
-//!    exactly. A domain periodic along some axes only (a channel) is refused: neither applies.
+//!    exactly. In a 2D box periodic along one axis and bounded across it (a channel) the sum
+//!    is over the periodic images along that axis, in closed form
+//!    ([`periodic_row_velocity`]: each particle a row of blobs), N² work as the free-space
+//!    sum; a 3D box periodic along some axes only is refused.
 //!
 //! The snapshots hold `lost_vorticity`, the δΩ restored at the last step: where the
 //! correction acts.
 
 use equations::vortex::LostVorticity;
-use sph_runtime::analysis::Grid;
-use sph_runtime::analysis::biot_savart::free_space_velocity;
+use sph_runtime::analysis::biot_savart::{free_space_velocity, periodic_row_velocity};
 use sph_runtime::analysis::mesh::{deposit, periodic_lattice, sample};
 use sph_runtime::analysis::stream_function::StreamFunction;
 use sph_runtime::dsl::{Access, EquationInfo, Group, PairNeeds, Phase, Phases, Side, Stage, System};
 use sph_runtime::particles::names;
 use sph_runtime::solver::Scheme;
-use sph_runtime::{Kernel, KernelKind, PropertyKind, Result, SphError, Tensor, Vector, with_kernel};
+use sph_runtime::{Kernel, KernelKind, PropertyKind, Result, SphError, Tensor, Vector, with_kernel_or_any};
 
 use crate::FluidParameters;
 
@@ -72,7 +74,7 @@ impl VorticityCorrection {
         p: &FluidParameters,
         kernel: KernelKind,
     ) -> Vec<Box<dyn Stage<D>>> {
-        with_kernel!(kernel, |k| self.stages::<D, _>(p, k))
+        with_kernel_or_any!(kernel, |k| self.stages::<D, _>(p, k))
     }
 }
 
@@ -91,6 +93,13 @@ enum Solver<const D: usize> {
     Periodic(StreamFunction<D>),
     /// By the free-space Biot–Savart sum over the particles.
     FreeSpace,
+    /// In 2D, by the sum over the particles and their images along the periodic `axis`.
+    Row {
+        /// The periodic axis.
+        axis: usize,
+        /// The period.
+        period: f64,
+    },
 }
 
 /// What the stage reads and writes, for the scheme's checks.
@@ -120,24 +129,30 @@ const ACCESS: &[Access] = &[
 ];
 
 impl<const D: usize> CurlOfStreamFunction<D> {
-    /// The periodic lattice of a box periodic along every axis, `None` for a box periodic
-    /// along none; an error for a box periodic along some.
-    fn grid(&self, system: &System<D>) -> Result<Option<Grid<D>>> {
-        let periodic = system.domain().periodic_axes();
-        if periodic.iter().all(|&p| !p) {
-            return Ok(None);
-        }
+    /// How the box's periodicity has the stream function solved: by FFT in a box periodic
+    /// along every axis, by the free-space sum in one periodic along none, by the row sum in
+    /// a 2D one periodic along one axis; an error otherwise.
+    fn solver(&self, system: &System<D>) -> Result<Solver<D>> {
+        let domain = system.domain();
+        let periodic = domain.periodic_axes();
         let refuse = |reason: String| SphError::BadSetting {
             what: "--vorticity-correction".into(),
             reason: format!(
                 "the correction solves its stream function by FFT on a periodic lattice in a box periodic along \
-                 every axis, or by the free-space sum in one periodic along none, and {reason}"
+                 every axis, by the free-space sum in one periodic along none, or by the sum over a row of images \
+                 in a 2D box periodic along one axis, and {reason}"
             ),
         };
-        if !periodic.iter().all(|&p| p) {
-            return Err(refuse(format!("the domain is {}: periodic along some axes only", system.domain().describe())));
+        let periodic_axes: Vec<usize> = (0..D).filter(|&a| periodic[a]).collect();
+        match periodic_axes.as_slice() {
+            [] => Ok(Solver::FreeSpace),
+            &[axis] if D == 2 => Ok(Solver::Row { axis, period: domain.length()[axis] }),
+            axes if axes.len() == D => {
+                let grid = periodic_lattice(domain, self.dx).map_err(refuse)?;
+                Ok(Solver::Periodic(StreamFunction::new(grid)?))
+            }
+            _ => Err(refuse(format!("the domain is {}: periodic along some axes only, in 3D", domain.describe()))),
         }
-        periodic_lattice(system.domain(), self.dx).map(Some).map_err(refuse)
     }
 }
 
@@ -165,7 +180,7 @@ impl<const D: usize> Stage<D> for CurlOfStreamFunction<D> {
     }
 
     fn check(&self, system: &mut System<D>) -> Result<()> {
-        self.grid(system)?;
+        self.solver(system)?;
         let set = system.particles().get(&self.fluid)?;
         set.tensor(LOST_VORTICITY)?;
         set.scalar(names::MASS)?;
@@ -175,10 +190,7 @@ impl<const D: usize> Stage<D> for CurlOfStreamFunction<D> {
 
     fn run(&mut self, system: &mut System<D>, _: f64, _: f64) -> Result<()> {
         if self.solver.is_none() {
-            self.solver = Some(match self.grid(system)? {
-                Some(grid) => Solver::Periodic(StreamFunction::new(grid)?),
-                None => Solver::FreeSpace,
-            });
+            self.solver = Some(self.solver(system)?);
         }
         let set = system.particles().get(&self.fluid)?;
         let (x, m, rho) = (set.vector(names::POSITION)?, set.scalar(names::MASS)?, set.scalar(names::DENSITY)?);
@@ -198,6 +210,11 @@ impl<const D: usize> Stage<D> for CurlOfStreamFunction<D> {
                 let amounts: Vec<Tensor<D>> =
                     lost.iter().zip(m.iter().zip(rho)).map(|(w, (m, rho))| w * (m / rho)).collect();
                 free_space_velocity(x, x, &amounts, 0.5 * self.dx)
+            }
+            &Solver::Row { axis, period } => {
+                let amounts: Vec<Tensor<D>> =
+                    lost.iter().zip(m.iter().zip(rho)).map(|(w, (m, rho))| w * (m / rho)).collect();
+                periodic_row_velocity(x, x, &amounts, 0.5 * self.dx, axis, period)
             }
         };
         let set = system.particles_mut().get_mut(&self.fluid)?;

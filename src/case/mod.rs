@@ -15,7 +15,7 @@ use std::path::Path;
 use equations::basic::CellularForcing;
 use sph_runtime::dsl::System;
 use sph_runtime::nnps::Domain;
-use sph_runtime::solver::Motion;
+use sph_runtime::solver::{Motion, WalledBox};
 use sph_runtime::{Particles, Result};
 
 /// The fluid of a case and its discretisation: what a scheme needs to know of the case.
@@ -119,6 +119,13 @@ pub trait Case<const D: usize> {
     /// every evaluation of the rates and after every step; it asks twice, once for each.
     fn motions(&self) -> Vec<(String, Box<dyn Motion<D>>)> {
         Vec::new()
+    }
+
+    /// The box the fluid fills, if its walls are the box's faces across the domain's bounded
+    /// axes (a cavity, a channel): where remeshing stops its lattice. `None` (the default)
+    /// for a case with bodies, other walls or a free surface, which remeshing refuses.
+    fn walled_box(&self) -> Option<WalledBox<D>> {
+        None
     }
 
     /// Times at which the case wants a diagnostics row besides the regular ones (the

@@ -2,6 +2,7 @@
 //! properties a scheme starts from, and solid sets in layers that fill any kernel's support.
 
 use sph_runtime::nnps::Domain;
+use sph_runtime::solver::WalledBox;
 use sph_runtime::{KernelKind, ParticleSet, Particles, Result, Vector};
 
 /// The points of a lattice of spacing `dx` with `counts` points along each axis, the first at
@@ -48,6 +49,11 @@ impl PlaneChannel {
         let thickness = wall_layers(self.h, self.dx) as f64 * self.dx;
         let length = self.along as f64 * self.dx;
         Domain::new(Vector::<2>::new(0.0, -thickness), Vector::<2>::new(length, self.width + thickness), [true, false])
+    }
+
+    /// The box the fluid fills between the walls (for remeshing).
+    pub fn walled_box(&self) -> WalledBox<2> {
+        WalledBox { lo: Vector::zeros(), hi: Vector::<2>::new(self.along as f64 * self.dx, self.width) }
     }
 
     /// The fluid lattice's points, `width`/Δx rows from y = Δx/2.

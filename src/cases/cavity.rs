@@ -11,6 +11,7 @@ use sph_runtime::analysis::probe::shepard;
 use sph_runtime::dsl::System;
 use sph_runtime::kernel::QuinticSpline;
 use sph_runtime::nnps::Domain;
+use sph_runtime::solver::WalledBox;
 use sph_runtime::{Particles, Result, Vector};
 
 use super::build::{fluid_set, lattice, solid_set, wall_layers};
@@ -138,6 +139,10 @@ impl Case<2> for Cavity {
     fn domain(&self) -> Result<Domain<2>> {
         let t = self.thickness();
         Domain::new(Vector::repeat(-t), Vector::repeat(1.0 + t), [false, false])
+    }
+
+    fn walled_box(&self) -> Option<WalledBox<2>> {
+        Some(WalledBox { lo: Vector::zeros(), hi: Vector::repeat(1.0) })
     }
 
     fn particles(&self) -> Result<Particles<2>> {

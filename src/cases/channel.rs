@@ -14,6 +14,7 @@
 
 use sph_runtime::dsl::System;
 use sph_runtime::nnps::Domain;
+use sph_runtime::solver::WalledBox;
 use sph_runtime::{Particles, Result, Vector};
 
 use super::build::{PlaneChannel, fluid_set};
@@ -205,6 +206,10 @@ impl Case<2> for Channel {
 
     fn domain(&self) -> Result<Domain<2>> {
         self.channel().domain()
+    }
+
+    fn walled_box(&self) -> Option<WalledBox<2>> {
+        Some(self.channel().walled_box())
     }
 
     fn particles(&self) -> Result<Particles<2>> {

@@ -316,12 +316,23 @@ where
     if launch.wall_given && fluid.solids.is_empty() {
         return Err(format!("--wall: the case `{}` has no walls", case.name()));
     }
-    if launch.remesh_every.is_some() && !fluid.solids.is_empty() {
-        return Err(format!(
-            "--remesh-every: the case `{}` has walls or bodies, and the lattice would put fluid particles inside them \
-             (remeshing takes flows without solids for now)",
-            case.name()
-        ));
+    let walled_box = if fluid.solids.is_empty() { None } else { case.walled_box() };
+    if launch.remesh_every.is_some() {
+        if fluid.free_surface {
+            return Err(format!(
+                "--remesh-every: the case `{}` has a free surface, where M4′'s negative lobe would drop mass and the \
+                 lattice would blur the surface (remeshing takes flows that fill a periodic or walled box)",
+                case.name()
+            ));
+        }
+        if !fluid.solids.is_empty() && walled_box.is_none() {
+            return Err(format!(
+                "--remesh-every: the case `{}` has bodies or walls that are not the faces of a box, and the lattice \
+                 would put fluid particles inside them (remeshing takes flows that fill a periodic or walled box: \
+                 cavity, channel, poiseuille)",
+                case.name()
+            ));
+        }
     }
     if let Some(t) = &launch.turbulence
         && t.model == TurbulenceModel::WallSmagorinsky
@@ -346,7 +357,11 @@ where
             correction.add_to(&mut built, p, kernel);
         }
         if let Some(every) = remesh_every {
-            built.post_step.push(Box::new(Remesh::new(&p.fluid, every, p.dx)));
+            let remesh = Remesh::new(&p.fluid, every, p.dx);
+            built.post_step.push(Box::new(match walled_box {
+                Some(walls) => remesh.within(walls),
+                None => remesh,
+            }));
         }
         built
     })

@@ -44,10 +44,25 @@ fn bad_remeshing_settings_are_one_line_errors() {
     let e = simulate_line("sph run tgv2d --nx 16 --max-steps 1 --remesh-every 0").unwrap_err();
     assert_eq!(e, "--remesh-every 0: remeshing needs a period of at least one step");
     // (A domain that is not periodic is refused by the stage: `sph-runtime`'s remesh tests.)
-    let e = simulate_line("sph run cavity --nx 16 --max-steps 1 --remesh-every 1").unwrap_err();
-    assert_eq!(
-        e,
-        "--remesh-every: the case `cavity` has walls or bodies, and the lattice would put fluid particles inside \
-         them (remeshing takes flows without solids for now)"
+    let e = simulate_line("sph run driven-box --nx 16 --max-steps 1 --remesh-every 1").unwrap_err();
+    assert!(
+        e.starts_with("--remesh-every: the case `driven-box` has bodies or walls that are not the faces of a box"),
+        "{e}"
     );
+    let e = simulate_line("sph run dam-break --nx 10 --max-steps 1 --remesh-every 1").unwrap_err();
+    assert!(e.starts_with("--remesh-every: the case `dam-break` has a free surface"), "{e}");
+}
+
+#[test]
+fn in_walled_boxes_the_lattice_stops_at_the_walls() {
+    // The channel from rest (periodic x, walls across), remeshed every 5 steps: still the
+    // start-up series; the lid-driven cavity on δ⁺-SPH, remeshed every 5 steps, keeps its
+    // energy near the plain run's (the scheme whose density diffusion answers the mass the
+    // remeshing moves: `docs/models/regularised.md`).
+    let channel = run("sph run channel --start rest --re-tau 10 --ny 10 --tf 0.5 --remesh-every 5");
+    assert!(channel["laminar_l1_error"] < 0.012, "{}", channel["laminar_l1_error"]);
+    let line = "sph run cavity --scheme delta-plus --nx 16 --re 100 --tf 0.5";
+    let (plain, remeshed) = (run(line), run(&format!("{line} --remesh-every 5")));
+    let ratio = remeshed["kinetic_energy"] / plain["kinetic_energy"];
+    assert!((0.9..1.1).contains(&ratio), "{} against {}", remeshed["kinetic_energy"], plain["kinetic_energy"]);
 }

@@ -13,8 +13,9 @@ use sph::run::simulate_line;
 use sph_runtime::dsl::System;
 use sph_runtime::integrator::IntegratorKind;
 use sph_runtime::kernel::{Kernel, QuinticSpline};
+use sph_runtime::nnps::Domain;
 use sph_runtime::solver::TimeStep;
-use sph_runtime::{Particles, PropertyKind, Vector};
+use sph_runtime::{ParticleSet, Particles, PropertyKind, Vector};
 
 /// tgv2d's fluid at `nx`, Re 100 (ν = 0.01), with velocity `velocity`, and the parameters
 /// of its scheme.
@@ -156,12 +157,45 @@ fn every_scheme_takes_the_correction_and_twenty_steps_are_pinned() {
 fn bad_correction_settings_are_one_line_errors() {
     let e = simulate_line("sph run tgv2d --nx 16 --max-steps 1 --vorticity-correction -1").unwrap_err();
     assert_eq!(e, "--vorticity-correction -1: the strength α must be 0 or more (0: none)");
-    let e = simulate_line("sph run channel --ny 10 --max-steps 1 --vorticity-correction 0.1").unwrap_err();
+    // A 3D box periodic along some axes only: neither the FFT nor a row sum applies.
+    let (_, p) = taylor_green(8, None);
+    let mut set = ParticleSet::<3>::new("fluid", 1);
+    set.add_property("lost_vorticity", PropertyKind::Tensor).unwrap();
+    set.add_property("viscous_acc", PropertyKind::Vector).unwrap();
+    set.set_vector("x", vec![Vector::<3>::repeat(0.5)]).unwrap();
+    set.set_vector("v", vec![Vector::<3>::zeros()]).unwrap();
+    set.set_scalar("h", vec![0.1]).unwrap();
+    set.set_scalar("m", vec![1.0]).unwrap();
+    set.set_scalar("rho", vec![1.0]).unwrap();
+    let mut particles = Particles::new();
+    particles.add(set).unwrap();
+    let domain = Domain::new(Vector::<3>::zeros(), Vector::<3>::repeat(1.0), [true, false, false]).unwrap();
+    let mut duct = System::new(particles, domain, 3.0).unwrap();
+    let stage = (VorticityCorrection { alpha: 0.1 }).stages::<3, _>(&p, QuinticSpline).pop().unwrap();
+    let e = stage.check(&mut duct).unwrap_err().to_string();
     assert!(
         e.starts_with("--vorticity-correction: the correction solves its stream function by FFT on a periodic lattice"),
         "{e}"
     );
-    assert!(e.ends_with("periodic along some axes only"), "{e}");
+    assert!(e.ends_with("periodic along some axes only, in 3D"), "{e}");
+}
+
+#[test]
+fn in_a_channel_the_row_sum_restores_vorticity() {
+    // The channel (periodic along x, walls across): the stream function is the sum over
+    // each particle's row of images. α = 0 adds exactly nothing; α > 0 puts back vorticity the
+    // viscosity took in the start-up from rest, and the flow is faster.
+    let line = "sph run channel --ny 10 --start rest --re-tau 10 --tf 0.5 --skin 0";
+    let plain = run(line);
+    let zero = run(&format!("{line} --vorticity-correction 0"));
+    assert_eq!(plain["bulk_velocity"], zero["bulk_velocity"]);
+    let corrected = run(&format!("{line} --vorticity-correction 0.05"));
+    assert!(
+        corrected["bulk_velocity"] > plain["bulk_velocity"],
+        "{} against {}",
+        corrected["bulk_velocity"],
+        plain["bulk_velocity"]
+    );
 }
 
 #[test]

@@ -11,6 +11,10 @@
 //! (the same result on any number of threads). For bounded flows, where the periodic FFT of
 //! [`super::stream_function`] does not apply; the walls are not images (the sum is that of
 //! free space).
+//!
+//! In 2D, in a strip periodic along one axis and unbounded across it (a channel),
+//! [`periodic_row_velocity`] sums each source with all its periodic images in closed form: the
+//! velocity of a row of point vortices (Lamb, *Hydrodynamics*, 6th ed. 1932, §156).
 
 use rayon::prelude::*;
 
@@ -44,6 +48,48 @@ pub fn free_space_velocity<const D: usize>(
                         v[l] -= omega * xij[k];
                     }
                 }
+            }
+            v
+        })
+        .collect()
+}
+
+/// As [`free_space_velocity`] in 2D, in a strip periodic along `axis` (0 or 1) with period
+/// `period`: each source is a row of blobs a period apart, whose velocity is, with
+/// a = 2π/L, (ξ, η) = x_ij along and across the axis, Γ = Ω_yx 𝒱 and s = +1 for axis 0, −1
+/// for axis 1,
+///
+/// v_along = −s (Γ/2L) sinh(aη)/(cosh(aη) − cos(aξ) + a²σ²/2),
+/// v_across = s (Γ/2L) sin(aξ)/(cosh(aη) − cos(aξ) + a²σ²/2):
+///
+/// near the source (ar ≪ 1) the denominator is a²(r² + σ²)/2 and the velocity the free-space
+/// blob's; far across the row, ∓Γ/2L along it, the jump of a vortex sheet of Γ per period.
+///
+/// Generic in `D` for the callers generic in it, but only D = 2 has a meaning: another `D`,
+/// or an `axis` other than 0 or 1, panics.
+pub fn periodic_row_velocity<const D: usize>(
+    targets: &[Vector<D>],
+    sources: &[Vector<D>],
+    amounts: &[Tensor<D>],
+    blob: f64,
+    axis: usize,
+    period: f64,
+) -> Vec<Vector<D>> {
+    assert!(D == 2 && axis < 2, "periodic_row_velocity: axis {axis} in {D}D; only a 2D strip has rows");
+    let across = 1 - axis;
+    let a = 2.0 * std::f64::consts::PI / period;
+    let regular = 0.5 * a * a * blob * blob;
+    let orientation = if axis == 0 { 1.0 } else { -1.0 };
+    targets
+        .par_iter()
+        .map(|x| {
+            let mut v = Vector::<D>::zeros();
+            for (source, amount) in sources.iter().zip(amounts) {
+                let (xi, eta) = (x[axis] - source[axis], x[across] - source[across]);
+                let factor =
+                    orientation * amount[(1, 0)] / (2.0 * period) / ((a * eta).cosh() - (a * xi).cos() + regular);
+                v[axis] -= factor * (a * eta).sinh();
+                v[across] += factor * (a * xi).sin();
             }
             v
         })
@@ -114,6 +160,45 @@ mod tests {
             assert!((v.y / exact - 1.0).abs() < 0.01, "r = {r}: v_θ = {} against {exact}", v.y);
             assert!(v.x.abs() < 1e-3 * exact && v.z.abs() < 1e-3 * exact, "{v}");
         }
+    }
+
+    #[test]
+    fn a_periodic_row_is_the_free_space_sum_over_its_images() {
+        // Point vortices in a strip of period 1.3 along either axis: the closed form against
+        // the free-space sum over ±K images, extrapolated to K → ∞ from K = 1000 and 2000
+        // (its tail falls as 1/K).
+        let sources: Vec<Vector<2>> =
+            (0..5).map(|i| Vector::<2>::new(0.21 * i as f64, 0.5 - 0.17 * i as f64)).collect();
+        let amounts: Vec<Tensor<2>> = (0..5).map(|i| about_z::<2>(1.0 - 0.4 * i as f64)).collect();
+        let targets = [Vector::<2>::new(0.05, 0.1), Vector::<2>::new(1.7, -0.4), Vector::<2>::new(0.4, 2.5)];
+        let period = 1.3;
+        let with_images = |axis: usize, images: i64| {
+            let mut points = Vec::new();
+            let mut strengths = Vec::new();
+            for k in -images..=images {
+                for (s, w) in sources.iter().zip(&amounts) {
+                    let mut image = *s;
+                    image[axis] += k as f64 * period;
+                    points.push(image);
+                    strengths.push(*w);
+                }
+            }
+            free_space_velocity(&targets, &points, &strengths, 0.0)
+        };
+        for axis in 0..2 {
+            let row = periodic_row_velocity(&targets, &sources, &amounts, 0.0, axis, period);
+            let (coarse, fine) = (with_images(axis, 1000), with_images(axis, 2000));
+            for k in 0..targets.len() {
+                let summed = fine[k] * 2.0 - coarse[k];
+                assert!((row[k] - summed).norm() < 1e-6, "axis {axis}: {} against {summed}", row[k]);
+            }
+        }
+        // With blobs the row's own particle is finite, and far from it the blob changes nothing.
+        let blobbed = periodic_row_velocity(&sources, &sources, &amounts, 0.02, 0, period);
+        assert!(blobbed.iter().all(|v| v.iter().all(|c| c.is_finite())));
+        let far = periodic_row_velocity(&targets[2..], &sources, &amounts, 0.02, 0, period)[0];
+        let point = periodic_row_velocity(&targets[2..], &sources, &amounts, 0.0, 0, period)[0];
+        assert!((far - point).norm() < 1e-3 * point.norm());
     }
 
     #[test]

@@ -424,7 +424,7 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Stage<D> for Gr
                 what: format!("group `{}`", self.name),
                 reason: format!(
                     "its kernel {} reaches {support} h but the neighbour search covers {} h",
-                    K::NAME,
+                    self.kernel.name(),
                     system.radius_scale()
                 ),
             });

@@ -131,6 +131,38 @@ macro_rules! with_kernel {
     };
 }
 
+/// As [`with_kernel!`], but compiles `expr` twice only: with `k` the
+/// [`QuinticSpline`](crate::kernel::QuinticSpline), the default kernel, and with `k` an
+/// [`AnyKernel`](crate::kernel::AnyKernel) for every other kind (the same bits, a predicted
+/// branch per kernel evaluation). For code compiled for many schemes and models, where six
+/// copies each would dominate the build.
+///
+/// ```
+/// use sph_runtime::{Kernel, KernelKind, with_kernel_or_any};
+///
+/// fn support<K: Kernel<2>>(kernel: K, h: f64) -> f64 {
+///     kernel.support(h)
+/// }
+///
+/// assert_eq!(with_kernel_or_any!(KernelKind::Gaussian, |k| support(k, 1.0)), 3.0);
+/// assert_eq!(with_kernel_or_any!(KernelKind::WendlandC2, |k| support(k, 1.0)), 2.0);
+/// ```
+#[macro_export]
+macro_rules! with_kernel_or_any {
+    ($kind:expr, |$k:ident| $body:expr $(,)?) => {
+        match $kind {
+            $crate::kernel::KernelKind::QuinticSpline => {
+                let $k = $crate::kernel::QuinticSpline;
+                $body
+            }
+            other => {
+                let $k = $crate::kernel::AnyKernel(other);
+                $body
+            }
+        }
+    };
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

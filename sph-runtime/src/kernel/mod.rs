@@ -12,8 +12,9 @@
 //! | [`WendlandC6`]    | `wendland-c6` | 2h      | C⁶         |
 //! | [`Gaussian`]      | `gaussian`    | 3h      | truncated  |
 //!
-//! [`KernelKind`] names a kernel chosen at run time and [`with_kernel!`](crate::with_kernel)
-//! monomorphises code over it.
+//! [`KernelKind`] names a kernel chosen at run time; [`with_kernel!`](crate::with_kernel)
+//! monomorphises code over it, and [`with_kernel_or_any!`](crate::with_kernel_or_any)
+//! compiles it twice only, for the quintic spline and for [`AnyKernel`].
 //!
 //! Only D = 1, 2 and 3 are supported; another dimension is a compile-time error:
 //!
@@ -22,6 +23,7 @@
 //! let w = Kernel::<4>::value(&CubicSpline, 0.5, 1.0);
 //! ```
 
+mod any;
 mod cubic_spline;
 mod gaussian;
 mod kind;
@@ -32,6 +34,7 @@ mod wendland;
 #[cfg(test)]
 mod tests;
 
+pub use any::AnyKernel;
 pub use cubic_spline::CubicSpline;
 pub use gaussian::Gaussian;
 pub use kind::KernelKind;
@@ -46,6 +49,12 @@ use crate::types::Vector;
 pub trait Kernel<const D: usize>: Copy + Send + Sync + 'static {
     /// Short name, as accepted on the command line (`cubic`, `quintic`, `wendland-c2`, ...).
     const NAME: &'static str;
+
+    /// This kernel's name: [`NAME`](Self::NAME), except for a kernel whose name is a value
+    /// ([`AnyKernel`]).
+    fn name(&self) -> &'static str {
+        Self::NAME
+    }
 
     /// The support radius in units of h: W(r, h) = 0 for r ≥ `radius_scale()` · h.
     fn radius_scale(&self) -> f64;

@@ -13,7 +13,7 @@ mod unread;
 
 pub use health::{check_finite, check_motion, first_non_finite};
 pub use motion::{Motion, PrescribedMotion, REFERENCE_POSITION, RigidMotion, smooth_start};
-pub use remesh::{Remesh, STEPS_SINCE_REMESH, remesh};
+pub use remesh::{Lattice, Remesh, STEPS_SINCE_REMESH, WalledBox, remesh};
 pub use scheme::{InitialValue, Scheme};
 pub use time_step::TimeStep;
 pub use timings::{CHECKS, INTEGRATOR, NEIGHBOURS, Timings};

@@ -19,15 +19,21 @@
 //! The new particles are real ones ([`Tag::Real`](crate::Tag::Real)). M4′ has negative
 //! lobes: beyond a free edge of the fluid the first row of nodes gets a negative mass, and is
 //! dropped with the nodes no particle reaches, so that only there the mass is not kept.
-//! The domain must be periodic along every axis for now: a bounded box needs the lattice to
-//! stop at its walls (with the nodes beyond them dropped), which is not built.
+//!
+//! The domain is periodic along every axis, or the fluid fills a box whose faces across the
+//! bounded axes are plane walls ([`WalledBox`], [`Remesh::within`]): the lattice then stops at
+//! the walls, Δ/2 from them, and what M4′ spreads beyond a wall is folded back onto the node it
+//! mirrors ([`Lattice`]): the mass and the momentum are kept there too.
 //!
 //! The steps since the last remeshing are a constant of the set, [`STEPS_SINCE_REMESH`], so
 //! that a snapshot holds them and a restart remeshes at the steps the first run did; the
 //! positions the neighbour lists were built at ([`LISTED_POSITION`]) are voided, so the
 //! next list is built afresh for the new particles.
 
-use crate::analysis::Grid;
+mod lattice;
+
+pub use lattice::{Lattice, WalledBox};
+
 use crate::analysis::mesh::{Amount, Deposit, periodic_lattice};
 use crate::dsl::{EquationInfo, LISTED_POSITION, Stage, System};
 use crate::error::{Result, SphError};
@@ -48,26 +54,37 @@ pub struct Remesh<const D: usize> {
     set: String,
     every: u64,
     dx: f64,
+    walls: Option<WalledBox<D>>,
 }
 
 impl<const D: usize> Remesh<D> {
-    /// Remeshes `set` onto the lattice of spacing `dx` every `every` (≥ 1) steps.
+    /// Remeshes `set` onto the lattice of spacing `dx` every `every` (≥ 1) steps, in a domain
+    /// periodic along every axis.
     pub fn new(set: &str, every: u64, dx: f64) -> Self {
-        Remesh { name: format!("{set} remeshing"), set: set.into(), every, dx }
+        Remesh { name: format!("{set} remeshing"), set: set.into(), every, dx, walls: None }
     }
 
-    /// The lattice: the domain, periodic along every axis, in cells of about `dx`.
-    fn grid(&self, system: &System<D>) -> Result<Grid<D>> {
+    /// The same in a domain where the set fills `walls`, a box with plane walls across its
+    /// bounded axes.
+    pub fn within(self, walls: WalledBox<D>) -> Self {
+        Remesh { walls: Some(walls), ..self }
+    }
+
+    /// The lattice: the periodic domain's, or the walled box's, in cells of about `dx`.
+    fn lattice(&self, system: &System<D>) -> Result<Lattice<D>> {
         let refuse = |reason: String| SphError::BadSetting { what: "--remesh-every".into(), reason };
         if self.every == 0 {
             return Err(refuse("0 steps: remeshing needs a period of at least one step".into()));
         }
-        periodic_lattice(system.domain(), self.dx).map_err(|reason| {
-            refuse(format!(
-                "remeshing needs a periodic lattice for now (a bounded box needs one that stops at its walls, which \
-                 is not built), and {reason}"
-            ))
-        })
+        match &self.walls {
+            Some(walls) => Lattice::walled(system.domain(), *walls, self.dx)
+                .map_err(|reason| refuse(format!("remeshing in the walled box: {reason}"))),
+            None => periodic_lattice(system.domain(), self.dx).map(Lattice::periodic).map_err(|reason| {
+                refuse(format!(
+                    "remeshing needs a periodic lattice, or a box with plane walls the case names, and {reason}"
+                ))
+            }),
+        }
     }
 }
 
@@ -89,7 +106,7 @@ impl<const D: usize> Stage<D> for Remesh<D> {
     }
 
     fn check(&self, system: &mut System<D>) -> Result<()> {
-        self.grid(system)?;
+        self.lattice(system)?;
         system.particles().get(&self.set)?.scalar(names::MASS)?;
         Ok(())
     }
@@ -102,59 +119,55 @@ impl<const D: usize> Stage<D> for Remesh<D> {
             return Ok(());
         }
         set.set_constant(STEPS_SINCE_REMESH, vec![0.0]);
-        let grid = self.grid(system)?;
+        let lattice = self.lattice(system)?;
         let set = system.particles_mut().get_mut(&self.set)?;
-        remesh(set, &grid)?;
+        remesh(set, &lattice)?;
         system.update_neighbours()
     }
 }
 
-/// Replaces the particles of `set` by the nodes of `grid` that carry mass (module doc).
-pub fn remesh<const D: usize>(set: &mut ParticleSet<D>, grid: &Grid<D>) -> Result<()> {
-    let x = set.vector(names::POSITION)?.to_vec();
+/// Replaces the particles of `set` by the nodes of `lattice` that carry mass (module doc).
+pub fn remesh<const D: usize>(set: &mut ParticleSet<D>, lattice: &Lattice<D>) -> Result<()> {
     let m = set.scalar(names::MASS)?.to_vec();
     if m.is_empty() {
         return Ok(());
     }
+    let x = lattice.inside(set.vector(names::POSITION)?);
+    let grid = lattice.grid();
     // Binned once for the mass and every property.
     let deposit = Deposit::new(grid, &x)?;
-    let nodes = deposit.of(&m, 0.0)?;
+    let mut nodes = deposit.of(&m, 0.0)?;
+    // Each property carried: its value where it is the same at every particle (kept exactly),
+    // or Σ m q on the nodes.
+    let names: Vec<String> = set
+        .properties()
+        .map(|(name, _)| name.to_string())
+        .filter(|name| ![names::POSITION, names::MASS, LISTED_POSITION].contains(&name.as_str()))
+        .collect();
+    let mut carried = Vec::new();
+    for name in &names {
+        carried.push(match set.data(name)? {
+            PropertyData::Scalar(q) => Carried::Scalar(amounts(&deposit, lattice, &m, q, 0.0)?),
+            PropertyData::Vector(q) => Carried::Vector(amounts(&deposit, lattice, &m, q, Vector::zeros())?),
+            PropertyData::Tensor(q) => Carried::Tensor(amounts(&deposit, lattice, &m, q, Tensor::zeros())?),
+        });
+    }
+    lattice.fold(&mut nodes, 0.0);
     let mean = m.iter().sum::<f64>() / m.len() as f64;
-    let kept: Vec<usize> = (0..grid.len()).filter(|&g| nodes[g] > EMPTY_NODE * mean).collect();
-    let mass: Vec<f64> = kept.iter().map(|&g| nodes[g]).collect();
-    let carry = |values: &PropertyData<D>| -> Result<PropertyData<D>> {
-        fn by_mass<const D: usize, T: Amount + PartialEq>(
-            deposit: &Deposit<D>,
-            m: &[f64],
-            values: &[T],
-            nodes: &[f64],
-            kept: &[usize],
-            zero: T,
-        ) -> Result<Vec<T>> {
-            if let Some(first) = values.first()
-                && values.iter().all(|v| v == first)
-            {
-                return Ok(vec![*first; kept.len()]);
-            }
-            let weighted: Vec<T> = values.iter().zip(m).map(|(q, m)| *q * *m).collect();
-            let sums = deposit.of(&weighted, zero)?;
-            Ok(kept.iter().map(|&g| sums[g] * (1.0 / nodes[g])).collect())
-        }
-        Ok(match values {
-            PropertyData::Scalar(q) => PropertyData::Scalar(by_mass(&deposit, &m, q, &nodes, &kept, 0.0)?),
-            PropertyData::Vector(q) => PropertyData::Vector(by_mass(&deposit, &m, q, &nodes, &kept, Vector::zeros())?),
-            PropertyData::Tensor(q) => PropertyData::Tensor(by_mass(&deposit, &m, q, &nodes, &kept, Tensor::zeros())?),
-        })
-    };
-    let mut columns = Vec::new();
-    let names: Vec<String> = set.properties().map(|(name, _)| name.to_string()).collect();
-    for name in names {
-        let column = match name.as_str() {
-            names::POSITION => PropertyData::Vector(kept.iter().map(|&g| grid.point_linear(g)).collect()),
-            names::MASS => PropertyData::Scalar(mass.clone()),
-            // Void: the next neighbour list is built afresh.
-            LISTED_POSITION => PropertyData::Vector(vec![Vector::repeat(f64::NAN); kept.len()]),
-            _ => carry(set.data(&name)?)?,
+    let kept: Vec<usize> = (0..grid.len()).filter(|&g| lattice.is_inside(g) && nodes[g] > EMPTY_NODE * mean).collect();
+    let mut columns = vec![
+        (names::POSITION.to_string(), PropertyData::Vector(kept.iter().map(|&g| grid.point_linear(g)).collect())),
+        (names::MASS.to_string(), PropertyData::Scalar(kept.iter().map(|&g| nodes[g]).collect())),
+    ];
+    if set.data(LISTED_POSITION).is_ok() {
+        // Void: the next neighbour list is built afresh.
+        columns.push((LISTED_POSITION.to_string(), PropertyData::Vector(vec![Vector::repeat(f64::NAN); kept.len()])));
+    }
+    for (name, amounts) in names.into_iter().zip(carried) {
+        let column = match amounts {
+            Carried::Scalar(q) => PropertyData::Scalar(q.at(&kept, &nodes)),
+            Carried::Vector(q) => PropertyData::Vector(q.at(&kept, &nodes)),
+            Carried::Tensor(q) => PropertyData::Tensor(q.at(&kept, &nodes)),
         };
         columns.push((name, column));
     }
@@ -175,9 +188,53 @@ pub fn remesh<const D: usize>(set: &mut ParticleSet<D>, grid: &Grid<D>) -> Resul
     Ok(())
 }
 
+/// A property on the way to the nodes.
+enum Carried<const D: usize> {
+    Scalar(Amounts<f64>),
+    Vector(Amounts<Vector<D>>),
+    Tensor(Amounts<Tensor<D>>),
+}
+
+/// A property's value at every node: one value, or Σ_p m_p q_p W_gp per node.
+enum Amounts<T> {
+    Uniform(T),
+    OnNodes(Vec<T>),
+}
+
+impl<T: Amount> Amounts<T> {
+    /// The values at the nodes `kept` of mass `nodes`: q_g = Σ m q W / m_g.
+    fn at(self, kept: &[usize], nodes: &[f64]) -> Vec<T> {
+        match self {
+            Amounts::Uniform(q) => vec![q; kept.len()],
+            Amounts::OnNodes(sums) => kept.iter().map(|&g| sums[g] * (1.0 / nodes[g])).collect(),
+        }
+    }
+}
+
+/// The property `values` of the particles of mass `m` as [`Amounts`]: uniform where every
+/// particle has the same value, otherwise deposited and folded at the walls.
+fn amounts<const D: usize, T: Amount + PartialEq>(
+    deposit: &Deposit<D>,
+    lattice: &Lattice<D>,
+    m: &[f64],
+    values: &[T],
+    zero: T,
+) -> Result<Amounts<T>> {
+    if let Some(first) = values.first()
+        && values.iter().all(|v| v == first)
+    {
+        return Ok(Amounts::Uniform(*first));
+    }
+    let weighted: Vec<T> = values.iter().zip(m).map(|(q, m)| *q * *m).collect();
+    let mut sums = deposit.of(&weighted, zero)?;
+    lattice.fold(&mut sums, zero);
+    Ok(Amounts::OnNodes(sums))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::analysis::Grid;
     use crate::analysis::mesh::deposit;
     use crate::analysis::synthetic::jittered_lattice;
     use crate::nnps::Domain;
@@ -213,7 +270,7 @@ mod tests {
             *m *= 1.0 + 0.3 * ((k * 37 % 11) as f64 / 11.0);
         }
         let (mass, momentum) = totals(&set);
-        remesh(&mut set, &Grid::<2>::cube(n, 0.0, 1.0, true).unwrap()).unwrap();
+        remesh(&mut set, &Lattice::periodic(Grid::<2>::cube(n, 0.0, 1.0, true).unwrap())).unwrap();
         let (after_mass, after_momentum) = totals(&set);
         assert_eq!(set.len(), n * n);
         assert!((after_mass / mass - 1.0).abs() < 1e-14, "{mass} → {after_mass}");
@@ -227,7 +284,7 @@ mod tests {
         let x = jittered_lattice::<2>(n, Vector::zeros(), 1.0, 0.5, 2).unwrap();
         let uniform = Vector::<2>::new(0.4, -1.1);
         let mut set = fluid(x, dx, |_| uniform);
-        remesh(&mut set, &Grid::<2>::cube(n, 0.0, 1.0, true).unwrap()).unwrap();
+        remesh(&mut set, &Lattice::periodic(Grid::<2>::cube(n, 0.0, 1.0, true).unwrap())).unwrap();
         assert!(set.vector("v").unwrap().iter().all(|v| *v == uniform));
         assert!(set.scalar("h").unwrap().iter().all(|h| *h == dx));
         assert!(set.scalar("rho").unwrap().iter().all(|rho| *rho == 1.0));
@@ -246,7 +303,7 @@ mod tests {
             let mut set = fluid(x, dx, |_| Vector::zeros());
             let values: Vec<f64> = set.vector("x").unwrap().iter().map(q).collect();
             set.set_scalar("q", values).unwrap();
-            remesh(&mut set, &Grid::<2>::cube(n, 0.0, 1.0, true).unwrap()).unwrap();
+            remesh(&mut set, &Lattice::periodic(Grid::<2>::cube(n, 0.0, 1.0, true).unwrap())).unwrap();
             let (x, values) = (set.vector("x").unwrap(), set.scalar("q").unwrap());
             x.iter().zip(values).map(|(x, v)| (v - q(x)).abs()).fold(0.0, f64::max)
         };
@@ -276,7 +333,7 @@ mod tests {
         let nodes = deposit(&grid, set.vector("x").unwrap(), set.scalar("m").unwrap(), 0.0).unwrap();
         let negative: f64 = nodes.iter().filter(|&&m| m <= EMPTY_NODE * dx * dx).sum();
         assert!(negative < 0.0);
-        remesh(&mut set, &grid).unwrap();
+        remesh(&mut set, &Lattice::periodic(grid)).unwrap();
         let y: Vec<f64> = set.vector("x").unwrap().iter().map(|p| p.y).collect();
         assert!(set.len() > count && set.len() < n * n, "{count} particles → {}", set.len());
         assert!(y.iter().all(|y| (0.25 - 2.0 * dx..0.5 + 2.0 * dx).contains(y)));
@@ -313,6 +370,85 @@ mod tests {
             let count = sys.particles().get("fluid").unwrap().constant(STEPS_SINCE_REMESH).unwrap()[0];
             assert_eq!((count, on_nodes(&sys)), if step < 3 { (step as f64, false) } else { (0.0, true) });
         }
+    }
+
+    /// The unit square with walls on every side, in a domain of two wall layers around it.
+    fn walled_square(n: usize) -> (Domain<2>, WalledBox<2>) {
+        let t = 2.0 / n as f64;
+        let domain = Domain::new(Vector::repeat(-t), Vector::repeat(1.0 + t), [false; 2]).unwrap();
+        (domain, WalledBox { lo: Vector::zeros(), hi: Vector::repeat(1.0) })
+    }
+
+    #[test]
+    fn in_a_walled_box_mass_and_momentum_are_kept_and_the_nodes_are_the_cells_centres() {
+        // Jittered particles fill the walled square; some sit beyond a wall. What M4′ spreads
+        // beyond the walls is folded back: every cell gets a particle, none lies outside,
+        // and the totals are kept to round-off (the fold is even: remeshing exerts no force).
+        let n = 16;
+        let dx = 1.0 / n as f64;
+        let mut x = jittered_lattice::<2>(n, Vector::zeros(), 1.0, 0.5, 3).unwrap();
+        x[0] = Vector::<2>::new(-0.2 * dx, 0.3 * dx);
+        let mut set = fluid(x, dx, |p| Vector::<2>::new(p.y * (1.0 - p.y), 0.3 * p.x));
+        let (mass, momentum) = totals(&set);
+        let (domain, walls) = walled_square(n);
+        remesh(&mut set, &Lattice::walled(&domain, walls, dx).unwrap()).unwrap();
+        let (after_mass, after_momentum) = totals(&set);
+        assert_eq!(set.len(), n * n);
+        assert!((after_mass / mass - 1.0).abs() < 1e-14, "{mass} → {after_mass}");
+        assert!((after_momentum - momentum).norm() < 1e-14 * mass, "{momentum} → {after_momentum}");
+        let centred = |c: f64| ((c / dx - 0.5) - (c / dx - 0.5).round()).abs() < 1e-12 && (0.0..1.0).contains(&c);
+        assert!(set.vector("x").unwrap().iter().all(|p| p.iter().all(|&c| centred(c))));
+        // The first row next to the floor has its whole share of mass, not M4′'s lobe short.
+        let floor: Vec<f64> = set
+            .vector("x")
+            .unwrap()
+            .iter()
+            .zip(set.scalar("m").unwrap())
+            .filter(|(p, _)| p.y < dx)
+            .map(|(_, m)| m / (dx * dx))
+            .collect();
+        assert!(floor.iter().all(|m| (0.6..1.4).contains(m)), "{floor:?}");
+    }
+
+    #[test]
+    fn the_cells_centres_of_a_walled_box_are_a_fixed_point() {
+        // The lattice the cases start from: remeshing changes nothing (M4′ interpolates: its
+        // weight is 1 at its node and 0 at the others, images included).
+        let n = 12;
+        let dx = 1.0 / n as f64;
+        let x: Vec<Vector<2>> =
+            (0..n * n).map(|k| Vector::<2>::new((k % n) as f64 + 0.5, (k / n) as f64 + 0.5) * dx).collect();
+        let mut set = fluid(x.clone(), dx, |p| Vector::<2>::new((3.0 * p.y).sin(), p.x * p.y));
+        let v = set.vector("v").unwrap().to_vec();
+        let (domain, walls) = walled_square(n);
+        remesh(&mut set, &Lattice::walled(&domain, walls, dx).unwrap()).unwrap();
+        for ((p, q), (p0, q0)) in set.vector("x").unwrap().iter().zip(set.vector("v").unwrap()).zip(x.iter().zip(&v)) {
+            assert!((p - p0).norm() < 1e-14 && (q - q0).norm() < 1e-13, "{p} {q} against {p0} {q0}");
+        }
+        assert!(set.scalar("m").unwrap().iter().all(|m| (m / (dx * dx) - 1.0).abs() < 1e-13));
+    }
+
+    #[test]
+    fn a_channel_is_periodic_along_x_and_walled_across() {
+        // Periodic x, walls at y = 0 and 0.5: the lattice's nodes along x at the period's,
+        // across at the cells' centres; mass kept.
+        let (nx, ny) = (16, 8);
+        let dx = 1.0 / nx as f64;
+        let x: Vec<Vector<2>> = jittered_lattice::<2>(nx, Vector::zeros(), 1.0, 0.4, 7)
+            .unwrap()
+            .into_iter()
+            .filter(|p| p.y < 0.5)
+            .collect();
+        let mut set = fluid(x, dx, |p| Vector::<2>::new(p.y * (0.5 - p.y), 0.0));
+        let (mass, _) = totals(&set);
+        let domain = Domain::new(Vector::<2>::new(0.0, -0.2), Vector::<2>::new(1.0, 0.7), [true, false]).unwrap();
+        let walls = WalledBox { lo: Vector::zeros(), hi: Vector::<2>::new(1.0, 0.5) };
+        remesh(&mut set, &Lattice::walled(&domain, walls, dx).unwrap()).unwrap();
+        assert_eq!(set.len(), nx * ny);
+        assert!((totals(&set).0 / mass - 1.0).abs() < 1e-14);
+        assert!(set.vector("x").unwrap().iter().all(|p| (0.0..0.5).contains(&p.y)));
+        let bad = Lattice::walled(&domain, WalledBox { lo: Vector::zeros(), hi: Vector::<2>::new(1.0, 0.47) }, dx);
+        assert!(bad.err().unwrap().contains("not a whole number of cells"));
     }
 
     #[test]

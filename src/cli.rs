@@ -293,13 +293,18 @@ pub struct RunArgs {
     pub background_pressure: Option<f64>,
     /// Liu et al.'s vorticity correction of strength ALPHA ≥ 0 after every step, on any
     /// scheme (its stream function by FFT in periodic boxes, by the free-space Biot–Savart sum
-    /// in boxes bounded on every side; a box periodic along some axes only is refused).
+    /// in boxes bounded on every side, by the sum over a row of images in a 2D channel).
     #[arg(long, value_name = "ALPHA", allow_negative_numbers = true)]
     pub vorticity_correction: Option<f64>,
     /// Remeshed SPH: every N steps, replace the fluid particles by the nodes of a lattice of
-    /// the particle spacing, mass and momentum carried with M4′ (periodic boxes only).
+    /// the particle spacing, mass and momentum carried with M4′ (periodic boxes, and boxes
+    /// with plane walls, bodies inside or not).
     #[arg(long, value_name = "N")]
     pub remesh_every: Option<u64>,
+    /// With --remesh-every: Obeidat & Bordas's mesh Smagorinsky diffusion of the velocity on
+    /// the lattice at each remeshing, with constant C_s.
+    #[arg(long, value_name = "CS", allow_negative_numbers = true)]
+    pub remesh_smagorinsky: Option<f64>,
     /// The condition at the case's walls: no-slip or free-slip (cases with walls only).
     #[arg(long)]
     pub wall: Option<String>,

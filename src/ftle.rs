@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 use sph_runtime::analysis::ftle::{deformation_gradient, ftle_field};
 use sph_runtime::io::{SolverInfo, read_layout, read_snapshot, write_snapshot};
 use sph_runtime::nnps::NeighbourSearch;
+use sph_runtime::solver::REMESHINGS;
 use sph_runtime::{Kernel, KernelKind, ParticleSet, Particles, with_kernel_or_any};
 
 use crate::cli::FtleArgs;
@@ -77,6 +78,14 @@ fn ftle_of<const D: usize, K: Kernel<D>>(
     eprintln!("FTLE from t = {} to t = {} ...", from.1, to.1);
     let reference = by_id::<D>(&from.0, &args.set)?;
     let deformed = by_id::<D>(&to.0, &args.set)?;
+    let remeshings = |set: &ParticleSet<D>| set.constant(REMESHINGS).and_then(|c| c.first().copied()).unwrap_or(0.0);
+    if remeshings(&reference) != remeshings(&deformed) {
+        return Err(format!(
+            "set `{}` was remeshed between t = {} and t = {} (its particles were replaced by new ones), so there is \
+             no flow map to follow: take two snapshots between remeshings",
+            args.set, from.1, to.1
+        ));
+    }
     if reference.len() != deformed.len() {
         return Err(format!(
             "set `{}` has {} particles at t = {} and {} at t = {}",

@@ -1,5 +1,7 @@
 //! End-to-end: `sph ftle` between snapshots of a short Taylor-Green run.
 
+mod common;
+
 use clap::Parser;
 use sph::cli::{Cli, Command};
 
@@ -47,4 +49,27 @@ fn forward_and_backward_ftle_of_the_taylor_green_vortex() {
     assert_eq!(sph::ftle::ftle(&args).unwrap_err(), "--from NaN: must be a finite time");
     let Command::Ftle(args) = command("sph ftle /no/such/run --from 0 --to 1") else { unreachable!() };
     assert!(sph::ftle::ftle(&args).unwrap_err().starts_with("/no/such/run: cannot read it:"));
+}
+
+#[test]
+fn across_a_remeshing_there_is_no_flow_map_to_follow() {
+    // Remeshed every 10 steps: the particles at t = 0.05 are not those at t = 0, and the
+    // new particles' ids are their lattice order, not an average of the old ones.
+    let dir = tempfile::tempdir().unwrap();
+    sph::run::simulate_line(&format!(
+        "sph run tgv2d --scheme wcsph --nx 16 --tf 0.05 --outputs 1 --remesh-every 10 --out {}",
+        dir.path().display()
+    ))
+    .unwrap();
+    let Command::Ftle(args) = command(&format!("sph ftle {} --from 0 --to 0.05", dir.path().display())) else {
+        unreachable!()
+    };
+    let e = sph::ftle::ftle(&args).unwrap_err();
+    assert!(e.starts_with("set `fluid` was remeshed between t = 0 and t = 0.05"), "{e}");
+    let last = common::last_snapshot(dir.path());
+    let (particles, _) = sph_runtime::io::read_snapshot::<2>(&last).unwrap();
+    let ids = particles.get("fluid").unwrap().scalar("id").unwrap().to_vec();
+    let mut sorted = ids.clone();
+    sorted.sort_by(f64::total_cmp);
+    assert!(sorted.iter().enumerate().all(|(k, id)| *id == k as f64), "ids {ids:?}");
 }

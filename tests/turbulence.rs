@@ -271,7 +271,8 @@ fn the_les_study_writes_its_figures_reads_back_its_runs_and_reports_failures() {
 }
 
 /// `sph study regularised` at two resolutions: the options of an entry reach its run, a run
-/// that its case refuses (remeshing in a box with walls) is a row that says why, and the
+/// that its case refuses (a scheme without walls in the walled box) is a row that says why,
+/// remeshing runs around the driven box's cylinder, and the
 /// resolution comparison sets every run at the coarse resolution against the reference (the
 /// first entry) at the fine one.
 #[test]
@@ -279,7 +280,7 @@ fn the_regularised_study_compares_two_resolutions_and_reports_refusals() {
     let dir = std::env::temp_dir().join(format!("sph-regularised-study-test-{}", std::process::id()));
     let line = format!(
         "sph study regularised --nx 32,16 --tf 0.02 --rows 4 --cases tgv2d,driven-box \
-         --entries delta-plus,delta-plus+sph-eps@epsilon=0.5,wcsph@remesh-every=1 --out {}",
+         --entries delta-plus,delta-plus+sph-eps@epsilon=0.5,wcsph@remesh-every=1,les-sph --out {}",
         dir.display()
     );
     let Command::Study(Study::Regularised(args)) = Cli::try_parse_from(line.split_whitespace()).unwrap().command else {
@@ -297,12 +298,8 @@ fn the_regularised_study_compares_two_resolutions_and_reports_refusals() {
     };
     assert_eq!(summary("tgv2d-re1e4-nx32/delta-plus+sph-eps@epsilon=0.5")["epsilon"], "0.5");
     let table = std::fs::read_to_string(dir.join("table.md")).unwrap();
-    assert!(
-        table.contains(
-            "| wcsph@remesh-every=1 | failed: --remesh-every: the case `driven-box` has bodies or walls that are not"
-        ),
-        "{table}"
-    );
+    assert!(table.contains("| les-sph | failed: the scheme `les-sph` cannot run a flow with walls yet"), "{table}");
+    assert!(!table.contains("| wcsph@remesh-every=1 | failed"), "{table}");
     assert!(table.contains("### tgv2d, Re = 1e4: every run at nx = 16 against delta-plus at nx = 32"), "{table}");
     assert!(table.contains("### driven-box: every run at nx = 16 against delta-plus at nx = 32"), "{table}");
     // The reference at the coarse resolution against itself at the fine one: the ratios are

@@ -22,7 +22,7 @@ use std::f64::consts::PI;
 
 use sph_runtime::dsl::System;
 use sph_runtime::nnps::Domain;
-use sph_runtime::solver::{Motion, RigidMotion};
+use sph_runtime::solver::{Motion, RigidMotion, WalledBox};
 use sph_runtime::{Particles, Result, Vector};
 
 use super::build::{disc, fluid_set, lattice, solid_set, wall_layers};
@@ -156,6 +156,10 @@ impl Case<2> for DrivenBox {
         fluid.solids = vec!["wall".into(), "cylinder".into()];
         fluid.artificial_viscosity = self.alpha;
         fluid
+    }
+
+    fn walled_box(&self) -> Option<WalledBox<2>> {
+        Some(WalledBox { lo: Vector::zeros(), hi: Vector::repeat(1.0) })
     }
 
     fn domain(&self) -> Result<Domain<2>> {

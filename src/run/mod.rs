@@ -41,6 +41,8 @@ pub struct Launch {
     pub vorticity_correction: Option<VorticityCorrection>,
     /// Remesh the fluid every this many steps, if given.
     pub remesh_every: Option<u64>,
+    /// The mesh Smagorinsky constant of the remeshing, if any.
+    pub remesh_smagorinsky: Option<f64>,
 }
 
 /// Why the words of `sph run` were not a run.
@@ -208,6 +210,18 @@ fn launch_of(args: &RunArgs) -> Result<Launch, String> {
         let title = settings.title.take().unwrap_or_else(|| scheme.to_string());
         settings.title = Some(format!("{title}, remeshed every {every}"));
     }
+    match (args.remesh_smagorinsky, args.remesh_every) {
+        (Some(cs), _) if !(cs.is_finite() && cs >= 0.0) => {
+            return Err(format!("--remesh-smagorinsky {cs}: the constant C_s must be 0 or more"));
+        }
+        (Some(cs), None) => {
+            return Err(format!(
+                "--remesh-smagorinsky {cs}: the mesh diffusion acts at each remeshing; give --remesh-every N too"
+            ));
+        }
+        (Some(cs), Some(_)) => settings.labels.push(("remesh_smagorinsky".into(), cs.to_string())),
+        (None, _) => {}
+    }
     Ok(Launch {
         scheme,
         turbulence,
@@ -215,6 +229,7 @@ fn launch_of(args: &RunArgs) -> Result<Launch, String> {
         wall_given: args.wall.is_some(),
         vorticity_correction,
         remesh_every: args.remesh_every,
+        remesh_smagorinsky: args.remesh_smagorinsky,
     })
 }
 
@@ -327,9 +342,9 @@ where
         }
         if !fluid.solids.is_empty() && walled_box.is_none() {
             return Err(format!(
-                "--remesh-every: the case `{}` has bodies or walls that are not the faces of a box, and the lattice \
-                 would put fluid particles inside them (remeshing takes flows that fill a periodic or walled box: \
-                 cavity, channel, poiseuille)",
+                "--remesh-every: the case `{}` has walls that are not the faces of a box, and the lattice would put \
+                 fluid particles inside them (remeshing takes flows in a periodic box or in a box with plane walls, \
+                 with bodies inside or not: cavity, channel, poiseuille, driven-box)",
                 case.name()
             ));
         }
@@ -350,16 +365,21 @@ where
     let parameters = driver::fluid_parameters(&fluid, case.time_step(), &settings);
     schemes::check(launch.scheme, &parameters, launch.turbulence.as_ref())?;
     let (scheme, turbulence, kernel) = (launch.scheme, launch.turbulence.as_ref(), settings.kernel);
-    let (correction, remesh_every) = (launch.vorticity_correction, launch.remesh_every);
+    let (correction, remesh_every, smagorinsky) =
+        (launch.vorticity_correction, launch.remesh_every, launch.remesh_smagorinsky);
     driver::run(case, &settings, |p| {
         let mut built = schemes::build_named::<D>(scheme, p, kernel, turbulence);
         if let Some(correction) = &correction {
             correction.add_to(&mut built, p, kernel);
         }
         if let Some(every) = remesh_every {
-            let remesh = Remesh::new(&p.fluid, every, p.dx);
+            let mut remesh = Remesh::new(&p.fluid, every, p.dx);
+            if let Some(cs) = smagorinsky {
+                remesh = remesh.with_mesh_smagorinsky(cs);
+            }
             built.post_step.push(Box::new(match walled_box {
-                Some(walls) => remesh.within(walls),
+                // The solids inside the box are bodies; the walls beyond it, the lattice's fold.
+                Some(walls) => remesh.within(walls).around(p.solids.clone()),
                 None => remesh,
             }));
         }

@@ -4,8 +4,11 @@
 //! scheme takes it, pinned numbers and the errors. The transfer itself (mass and momentum to
 //! round-off, a uniform flow exactly, third order) is tested in `sph-runtime`'s `remesh`.
 
+use crate::common::last_snapshot;
 use crate::regularised::{restart_and_threads, run, sig8};
 use sph::run::simulate_line;
+use sph_runtime::Vector;
+use sph_runtime::io::read_snapshot;
 
 #[test]
 fn remeshing_keeps_the_taylor_green_vortex_that_plain_wcsph_loses() {
@@ -44,11 +47,10 @@ fn bad_remeshing_settings_are_one_line_errors() {
     let e = simulate_line("sph run tgv2d --nx 16 --max-steps 1 --remesh-every 0").unwrap_err();
     assert_eq!(e, "--remesh-every 0: remeshing needs a period of at least one step");
     // (A domain that is not periodic is refused by the stage: `sph-runtime`'s remesh tests.)
-    let e = simulate_line("sph run driven-box --nx 16 --max-steps 1 --remesh-every 1").unwrap_err();
-    assert!(
-        e.starts_with("--remesh-every: the case `driven-box` has bodies or walls that are not the faces of a box"),
-        "{e}"
-    );
+    let e = simulate_line("sph run tgv2d --nx 16 --max-steps 1 --remesh-smagorinsky 0.1").unwrap_err();
+    assert_eq!(e, "--remesh-smagorinsky 0.1: the mesh diffusion acts at each remeshing; give --remesh-every N too");
+    let e = simulate_line("sph run tgv2d --nx 16 --max-steps 1 --remesh-every 1 --remesh-smagorinsky -1").unwrap_err();
+    assert_eq!(e, "--remesh-smagorinsky -1: the constant C_s must be 0 or more");
     let e = simulate_line("sph run dam-break --nx 10 --max-steps 1 --remesh-every 1").unwrap_err();
     assert!(e.starts_with("--remesh-every: the case `dam-break` has a free surface"), "{e}");
 }
@@ -65,4 +67,44 @@ fn in_walled_boxes_the_lattice_stops_at_the_walls() {
     let (plain, remeshed) = (run(line), run(&format!("{line} --remesh-every 5")));
     let ratio = remeshed["kinetic_energy"] / plain["kinetic_energy"];
     assert!((0.9..1.1).contains(&ratio), "{} against {}", remeshed["kinetic_energy"], plain["kinetic_energy"]);
+}
+
+#[test]
+fn around_a_moving_body_no_particle_is_put_inside_it() {
+    // The driven box (walls, and a cylinder of radius 0.1 on its path), δ⁺-SPH remeshed every
+    // 5 steps: the nodes the cylinder covers get no particle, the fluid's mass is kept.
+    let dir = tempfile::tempdir().unwrap();
+    let line = "sph run driven-box --scheme delta-plus --nx 20 --tf 0.2 --remesh-every 5";
+    run(&format!("{line} --out {}", dir.path().display()));
+    let start = read_snapshot::<2>(&dir.path().join("driven-box_0.hdf5")).unwrap().0;
+    let end = read_snapshot::<2>(&last_snapshot(dir.path())).unwrap().0;
+    let mass = |p: &sph_runtime::Particles<2>| p.get("fluid").unwrap().scalar("m").unwrap().iter().sum::<f64>();
+    assert!((mass(&end) / mass(&start) - 1.0).abs() < 1e-12, "{} → {}", mass(&start), mass(&end));
+    let cylinder = end.get("cylinder").unwrap().vector("x").unwrap();
+    let centre = cylinder.iter().sum::<Vector<2>>() / cylinder.len() as f64;
+    let nearest =
+        end.get("fluid").unwrap().vector("x").unwrap().iter().map(|x| (x - centre).norm()).fold(f64::MAX, f64::min);
+    assert!(nearest > 0.1 - 0.5 / 20.0, "a fluid particle {nearest} from the cylinder's centre");
+}
+
+#[test]
+fn the_mesh_smagorinsky_diffusion_takes_energy_and_nothing_at_zero() {
+    // tgv2d at Re 10⁴, remeshed every 5 steps: C_s = 0 is the plain remeshing bit for bit,
+    // C_s = 0.2 takes energy (its dissipation is positive), and restarts keep it (the time
+    // since the last remeshing is in the snapshot).
+    let line = "sph run tgv2d --scheme wcsph --nx 16 --re 1e4 --tf 0.1 --outputs 1 --remesh-every 5";
+    let plain = run(line);
+    let zero = run(&format!("{line} --remesh-smagorinsky 0"));
+    assert_eq!(plain["kinetic_energy"], zero["kinetic_energy"]);
+    let model = run(&format!("{line} --remesh-smagorinsky 0.2"));
+    assert_eq!(model.label("remesh_smagorinsky"), Some("0.2"));
+    assert!(
+        model["kinetic_energy"] < plain["kinetic_energy"],
+        "{} against {}",
+        model["kinetic_energy"],
+        plain["kinetic_energy"]
+    );
+    restart_and_threads(
+        "sph run tgv2d --scheme wcsph --nx 16 --re 1e4 --tf 0.02 --outputs 2 --remesh-every 3 --remesh-smagorinsky 0.2",
+    );
 }

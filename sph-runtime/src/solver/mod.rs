@@ -13,7 +13,10 @@ mod unread;
 
 pub use health::{check_finite, check_motion, first_non_finite};
 pub use motion::{Motion, PrescribedMotion, REFERENCE_POSITION, RigidMotion, smooth_start};
-pub use remesh::{Lattice, Remesh, STEPS_SINCE_REMESH, WalledBox, remesh};
+pub use remesh::{
+    Lattice, MeshSmagorinsky, REMESHINGS, Remesh, STEPS_SINCE_REMESH, TIME_SINCE_REMESH, WalledBox, remesh,
+    remesh_around,
+};
 pub use scheme::{InitialValue, Scheme};
 pub use time_step::TimeStep;
 pub use timings::{CHECKS, INTEGRATOR, NEIGHBOURS, Timings};

@@ -7,6 +7,14 @@
 //! the walls, where the cases put their fluid lattices; a particle found beyond a wall is
 //! mirrored back inside first.
 //!
+//! Bodies inside the box (a cylinder) are not plane walls: a node is *covered* where the
+//! solid particles' M4′ count Σ_s W_gs exceeds the fluid's Σ_p W_gp (deep in a body 1 against
+//! 0; at its surface the two meet), or where a body reaches a node too light to be kept (M4′'s
+//! negative lobe at the fluid's edge), and what the fluid spread onto a covered node is moved
+//! whole to the fluid node within two cells with the largest fluid count (the first in index
+//! order on a tie): mass and momentum are kept, no particle is put inside a body, and the
+//! error is that of a one-sided transfer at the body's surface, O(Δ).
+//!
 //! Every property's image is itself (an even extension). For the velocity at a no-slip wall
 //! the odd image u′ = 2u_w − u (the wall's condition; a linear profile continued linearly)
 //! was weighed against it: on a 1D column of 16 cells with particles jittered by up to
@@ -18,6 +26,8 @@
 //! momentum into the wall, the scheme's wall terms do.
 
 use crate::analysis::Grid;
+use crate::analysis::mesh::Deposit;
+use crate::error::Result;
 use crate::nnps::Domain;
 use crate::types::Vector;
 
@@ -111,10 +121,94 @@ impl<const D: usize> Lattice<D> {
             .collect()
     }
 
+    /// Whether the lattice is periodic along `axis` (no walls across it).
+    pub fn is_periodic_axis(&self, axis: usize) -> bool {
+        !self.walled[axis]
+    }
+
     /// Whether node `node` (a linear index of [`grid`](Self::grid)) is inside the box.
     pub fn is_inside(&self, node: usize) -> bool {
         let index = self.grid.multi(node);
         (0..D).all(|a| !self.walled[a] || (GHOSTS..GHOSTS + self.cells[a]).contains(&index[a]))
+    }
+
+    /// The nodes covered by bodies whose particles are at `solids` (module doc), given the
+    /// fluid's folded count `fluid` (Σ_p W_gp per node) and the nodes' masses `mass`, each
+    /// with the node that takes what the fluid spread onto it (`None`: no fluid node within
+    /// two cells). A node the body reaches whose mass is at most `least` counts as covered
+    /// too: it would be dropped, and M4′'s negative lobe at the fluid's edge with it.
+    pub fn covered(
+        &self,
+        solids: &[Vector<D>],
+        fluid: &[f64],
+        mass: &[f64],
+        least: f64,
+    ) -> Result<Vec<(usize, Option<usize>)>> {
+        let inside: Vec<Vector<D>> = match &self.walls {
+            // Walls beyond the box are the fold's; only what is inside can cover a node.
+            Some(walls) => solids
+                .iter()
+                .filter(|x| (0..D).all(|a| !self.walled[a] || (walls.lo[a]..=walls.hi[a]).contains(&x[a])))
+                .copied()
+                .collect(),
+            None => solids.to_vec(),
+        };
+        if inside.is_empty() {
+            return Ok(Vec::new());
+        }
+        let solid = Deposit::new(&self.grid, &inside)?.of(&vec![1.0; inside.len()], 0.0)?;
+        let is_covered = |g: usize| self.is_inside(g) && solid[g] > 0.0 && (solid[g] > fluid[g] || mass[g] <= least);
+        let n = self.grid.shape();
+        let mut covered = Vec::new();
+        for g in (0..self.grid.len()).filter(|&g| is_covered(g)) {
+            let centre = self.grid.multi(g);
+            let mut best: Option<(f64, usize)> = None;
+            for offset in 0..5usize.pow(D as u32) {
+                let mut index = centre;
+                let mut code = offset;
+                let mut valid = true;
+                for a in 0..D {
+                    let step = (code % 5) as i64 - 2;
+                    code /= 5;
+                    let k = index[a] as i64 + step;
+                    if self.walled[a] {
+                        valid &= (0..n[a] as i64).contains(&k);
+                        index[a] = k.clamp(0, n[a] as i64 - 1) as usize;
+                    } else {
+                        index[a] = k.rem_euclid(n[a] as i64) as usize;
+                    }
+                }
+                let target = self.grid.linear(index);
+                if valid && self.is_inside(target) && !is_covered(target) {
+                    let better = match best {
+                        None => true,
+                        Some((count, at)) => fluid[target] > count || (fluid[target] == count && target < at),
+                    };
+                    if better {
+                        best = Some((fluid[target], target));
+                    }
+                }
+            }
+            covered.push((g, best.map(|(_, target)| target)));
+        }
+        Ok(covered)
+    }
+
+    /// Moves what is on each covered node to its taker (see [`covered`](Self::covered)) and
+    /// empties it.
+    pub fn uncover<T: Copy + std::ops::AddAssign>(
+        &self,
+        values: &mut [T],
+        covered: &[(usize, Option<usize>)],
+        zero: T,
+    ) {
+        for &(node, taker) in covered {
+            if let Some(taker) = taker {
+                let moved = values[node];
+                values[taker] += moved;
+            }
+            values[node] = zero;
+        }
     }
 
     /// Folds the ghost nodes onto their mirror images inside the box, across every wall in

@@ -25,14 +25,19 @@
 //! the walls, Δ/2 from them, and what M4′ spreads beyond a wall is folded back onto the node it
 //! mirrors ([`Lattice`]): the mass and the momentum are kept there too.
 //!
-//! The steps since the last remeshing are a constant of the set, [`STEPS_SINCE_REMESH`], so
-//! that a snapshot holds them and a restart remeshes at the steps the first run did; the
+//! The new particles' lasting `id`s are their order, and the set constant [`REMESHINGS`]
+//! counts the remeshings (what follows particles between snapshots, FTLE, refuses a span
+//! with one). The steps since the last remeshing are a constant of the set,
+//! [`STEPS_SINCE_REMESH`], so that a snapshot holds them and a restart remeshes at the steps
+//! the first run did; the
 //! positions the neighbour lists were built at ([`LISTED_POSITION`]) are voided, so the
 //! next list is built afresh for the new particles.
 
 mod lattice;
+mod smagorinsky;
 
 pub use lattice::{Lattice, WalledBox};
+pub use smagorinsky::MeshSmagorinsky;
 
 use crate::analysis::mesh::{Amount, Deposit, periodic_lattice};
 use crate::dsl::{EquationInfo, LISTED_POSITION, Stage, System};
@@ -42,6 +47,17 @@ use crate::types::{Tensor, Vector};
 
 /// The set constant that counts the steps since the last remeshing.
 pub const STEPS_SINCE_REMESH: &str = "steps_since_remesh";
+
+/// The set constant that sums the time steps since the last remeshing (the time the mesh
+/// Smagorinsky diffusion acts for).
+pub const TIME_SINCE_REMESH: &str = "time_since_remesh";
+
+/// The set constant that counts the remeshings, so that what follows particles from snapshot
+/// to snapshot (FTLE) can tell when they were replaced.
+pub const REMESHINGS: &str = "remeshings";
+
+/// The lasting identity of a particle, which a remeshing gives afresh (the nodes' order).
+const ID: &str = "id";
 
 /// Nodes whose mass is below this fraction of the mean particle mass are dropped: they lie
 /// beyond the fluid's reach (M4′ reaches 2Δ).
@@ -55,13 +71,35 @@ pub struct Remesh<const D: usize> {
     every: u64,
     dx: f64,
     walls: Option<WalledBox<D>>,
+    bodies: Vec<String>,
+    smagorinsky: Option<f64>,
 }
 
 impl<const D: usize> Remesh<D> {
     /// Remeshes `set` onto the lattice of spacing `dx` every `every` (≥ 1) steps, in a domain
     /// periodic along every axis.
     pub fn new(set: &str, every: u64, dx: f64) -> Self {
-        Remesh { name: format!("{set} remeshing"), set: set.into(), every, dx, walls: None }
+        Remesh {
+            name: format!("{set} remeshing"),
+            set: set.into(),
+            every,
+            dx,
+            walls: None,
+            bodies: Vec::new(),
+            smagorinsky: None,
+        }
+    }
+
+    /// The same with the solid sets `bodies` inside the domain: no node they cover gets a
+    /// particle ([`Lattice::covered`]).
+    pub fn around(self, bodies: Vec<String>) -> Self {
+        Remesh { bodies, ..self }
+    }
+
+    /// The same with Obeidat & Bordas's mesh Smagorinsky diffusion of constant `cs` at each
+    /// remeshing ([`MeshSmagorinsky`]).
+    pub fn with_mesh_smagorinsky(self, cs: f64) -> Self {
+        Remesh { smagorinsky: Some(cs), ..self }
     }
 
     /// The same in a domain where the set fills `walls`, a box with plane walls across its
@@ -108,26 +146,57 @@ impl<const D: usize> Stage<D> for Remesh<D> {
     fn check(&self, system: &mut System<D>) -> Result<()> {
         self.lattice(system)?;
         system.particles().get(&self.set)?.scalar(names::MASS)?;
+        for body in &self.bodies {
+            system.particles().get(body)?.vector(names::POSITION)?;
+        }
         Ok(())
     }
 
-    fn run(&mut self, system: &mut System<D>, _: f64, _: f64) -> Result<()> {
+    fn run(&mut self, system: &mut System<D>, _: f64, dt: f64) -> Result<()> {
         let set = system.particles_mut().get_mut(&self.set)?;
-        let steps = set.constant(STEPS_SINCE_REMESH).and_then(|c| c.first().copied()).unwrap_or(0.0) as u64 + 1;
+        let first = |set: &ParticleSet<D>, name: &str| set.constant(name).and_then(|c| c.first().copied());
+        let steps = first(set, STEPS_SINCE_REMESH).unwrap_or(0.0) as u64 + 1;
+        let elapsed = first(set, TIME_SINCE_REMESH).unwrap_or(0.0) + dt;
         if steps < self.every {
             set.set_constant(STEPS_SINCE_REMESH, vec![steps as f64]);
+            if self.smagorinsky.is_some() {
+                set.set_constant(TIME_SINCE_REMESH, vec![elapsed]);
+            }
             return Ok(());
         }
         set.set_constant(STEPS_SINCE_REMESH, vec![0.0]);
+        if self.smagorinsky.is_some() {
+            set.set_constant(TIME_SINCE_REMESH, vec![0.0]);
+        }
+        let diffusion = self.smagorinsky.map(|cs| MeshSmagorinsky { cs, tau: elapsed });
+        let done = set.constant(REMESHINGS).and_then(|c| c.first().copied()).unwrap_or(0.0);
+        set.set_constant(REMESHINGS, vec![done + 1.0]);
         let lattice = self.lattice(system)?;
+        let mut solids = Vec::new();
+        for body in &self.bodies {
+            solids.extend_from_slice(system.particles().get(body)?.vector(names::POSITION)?);
+        }
         let set = system.particles_mut().get_mut(&self.set)?;
-        remesh(set, &lattice)?;
+        remesh_around(set, &lattice, &solids, diffusion)?;
         system.update_neighbours()
     }
 }
 
 /// Replaces the particles of `set` by the nodes of `lattice` that carry mass (module doc).
 pub fn remesh<const D: usize>(set: &mut ParticleSet<D>, lattice: &Lattice<D>) -> Result<()> {
+    remesh_around(set, lattice, &[], None)
+}
+
+/// As [`remesh`], with bodies whose particles are at `solids`: no node they cover gets a
+/// particle, and what the fluid spread onto it goes to a fluid node nearby
+/// ([`Lattice::covered`]); and with the velocity on the lattice diffused by `diffusion`, if
+/// any.
+pub fn remesh_around<const D: usize>(
+    set: &mut ParticleSet<D>,
+    lattice: &Lattice<D>,
+    solids: &[Vector<D>],
+    diffusion: Option<MeshSmagorinsky>,
+) -> Result<()> {
     let m = set.scalar(names::MASS)?.to_vec();
     if m.is_empty() {
         return Ok(());
@@ -142,7 +211,7 @@ pub fn remesh<const D: usize>(set: &mut ParticleSet<D>, lattice: &Lattice<D>) ->
     let names: Vec<String> = set
         .properties()
         .map(|(name, _)| name.to_string())
-        .filter(|name| ![names::POSITION, names::MASS, LISTED_POSITION].contains(&name.as_str()))
+        .filter(|name| ![names::POSITION, names::MASS, LISTED_POSITION, ID].contains(&name.as_str()))
         .collect();
     let mut carried = Vec::new();
     for name in &names {
@@ -154,11 +223,32 @@ pub fn remesh<const D: usize>(set: &mut ParticleSet<D>, lattice: &Lattice<D>) ->
     }
     lattice.fold(&mut nodes, 0.0);
     let mean = m.iter().sum::<f64>() / m.len() as f64;
+    let covered = if solids.is_empty() {
+        Vec::new()
+    } else {
+        let mut count = deposit.of(&vec![1.0; m.len()], 0.0)?;
+        lattice.fold(&mut count, 0.0);
+        lattice.covered(solids, &count, &nodes, EMPTY_NODE * mean)?
+    };
+    lattice.uncover(&mut nodes, &covered, 0.0);
+    for amounts in &mut carried {
+        match amounts {
+            Carried::Scalar(Amounts::OnNodes(q)) => lattice.uncover(q, &covered, 0.0),
+            Carried::Vector(Amounts::OnNodes(q)) => lattice.uncover(q, &covered, Vector::zeros()),
+            Carried::Tensor(Amounts::OnNodes(q)) => lattice.uncover(q, &covered, Tensor::zeros()),
+            _ => {}
+        }
+    }
+    // A covered node's mass is 0 now: the filter drops it.
     let kept: Vec<usize> = (0..grid.len()).filter(|&g| lattice.is_inside(g) && nodes[g] > EMPTY_NODE * mean).collect();
     let mut columns = vec![
         (names::POSITION.to_string(), PropertyData::Vector(kept.iter().map(|&g| grid.point_linear(g)).collect())),
         (names::MASS.to_string(), PropertyData::Scalar(kept.iter().map(|&g| nodes[g]).collect())),
     ];
+    if set.data(ID).is_ok() {
+        // New particles: an average of the old ones' ids would be no identity at all.
+        columns.push((ID.to_string(), PropertyData::Scalar((0..kept.len()).map(|k| k as f64).collect())));
+    }
     if set.data(LISTED_POSITION).is_ok() {
         // Void: the next neighbour list is built afresh.
         columns.push((LISTED_POSITION.to_string(), PropertyData::Vector(vec![Vector::repeat(f64::NAN); kept.len()])));
@@ -166,7 +256,15 @@ pub fn remesh<const D: usize>(set: &mut ParticleSet<D>, lattice: &Lattice<D>) ->
     for (name, amounts) in names.into_iter().zip(carried) {
         let column = match amounts {
             Carried::Scalar(q) => PropertyData::Scalar(q.at(&kept, &nodes)),
-            Carried::Vector(q) => PropertyData::Vector(q.at(&kept, &nodes)),
+            Carried::Vector(q) => {
+                let mut values = q.at(&kept, &nodes);
+                if let Some(diffusion) = diffusion
+                    && name == names::VELOCITY
+                {
+                    diffusion.diffuse(lattice, &kept, &mut values);
+                }
+                PropertyData::Vector(values)
+            }
             Carried::Tensor(q) => PropertyData::Tensor(q.at(&kept, &nodes)),
         };
         columns.push((name, column));
@@ -449,6 +547,43 @@ mod tests {
         assert!(set.vector("x").unwrap().iter().all(|p| (0.0..0.5).contains(&p.y)));
         let bad = Lattice::walled(&domain, WalledBox { lo: Vector::zeros(), hi: Vector::<2>::new(1.0, 0.47) }, dx);
         assert!(bad.err().unwrap().contains("not a whole number of cells"));
+    }
+
+    #[test]
+    fn a_body_inside_the_box_gets_no_particle_and_what_it_covers_goes_to_the_fluid() {
+        // A disc of solid particles (rings, as the cases build them) in the walled square,
+        // jittered fluid around it: no node inside the disc is given a particle, the mass and
+        // momentum are kept, and without the disc the same fluid reaches into the hole.
+        let n = 20;
+        let dx = 1.0 / n as f64;
+        let (centre, radius) = (Vector::<2>::new(0.52, 0.47), 0.2);
+        let mut solids = Vec::new();
+        for ring in 0..4 {
+            let r = radius - (ring as f64 + 0.5) * dx;
+            let count = (2.0 * PI * r / dx).round().max(1.0) as usize;
+            for k in 0..count {
+                let angle = 2.0 * PI * k as f64 / count as f64;
+                solids.push(centre + Vector::<2>::new(angle.cos(), angle.sin()) * r);
+            }
+        }
+        let x: Vec<Vector<2>> = jittered_lattice::<2>(n, Vector::zeros(), 1.0, 0.3, 4)
+            .unwrap()
+            .into_iter()
+            .filter(|p| (p - centre).norm() > radius)
+            .collect();
+        let mut set = fluid(x, dx, |p| Vector::<2>::new(p.y - 0.5, 0.5 - p.x));
+        let (mass, momentum) = totals(&set);
+        let (domain, walls) = walled_square(n);
+        let lattice = Lattice::walled(&domain, walls, dx).unwrap();
+        let mut filled = set.clone();
+        remesh_around(&mut set, &lattice, &solids, None).unwrap();
+        let (after_mass, after_momentum) = totals(&set);
+        assert!((after_mass / mass - 1.0).abs() < 1e-14, "{mass} → {after_mass}");
+        assert!((after_momentum - momentum).norm() < 1e-14 * mass, "{momentum} → {after_momentum}");
+        let nearest = set.vector("x").unwrap().iter().map(|p| (p - centre).norm()).fold(f64::MAX, f64::min);
+        assert!(nearest > radius - 0.5 * dx, "a particle {nearest} from the centre");
+        remesh(&mut filled, &lattice).unwrap();
+        assert!(filled.len() > set.len(), "{} without the disc, {} with it", filled.len(), set.len());
     }
 
     #[test]

@@ -195,27 +195,20 @@ impl<const D: usize> Stage<D> for CurlOfStreamFunction<D> {
         let set = system.particles().get(&self.fluid)?;
         let (x, m, rho) = (set.vector(names::POSITION)?, set.scalar(names::MASS)?, set.scalar(names::DENSITY)?);
         let lost = set.tensor(LOST_VORTICITY)?;
+        // δΩ 𝒱 per volume `per`.
+        let amounts = |per: f64| -> Vec<Tensor<D>> {
+            lost.iter().zip(m.iter().zip(rho)).map(|(w, (m, rho))| w * (m / rho / per)).collect()
+        };
         let correction = match self.solver.as_ref().expect("chosen above") {
             Solver::Periodic(solver) => {
                 let grid = solver.grid();
-                let cell = grid.cell_volume();
-                // δΩ 𝒱 per cell volume: the nodes get the vorticity's density.
-                let amounts: Vec<Tensor<D>> =
-                    lost.iter().zip(m.iter().zip(rho)).map(|(w, (m, rho))| w * (m / rho / cell)).collect();
-                let nodes = deposit(grid, x, &amounts, Tensor::zeros())?;
+                // Per cell volume: the nodes get the vorticity's density.
+                let nodes = deposit(grid, x, &amounts(grid.cell_volume()), Tensor::zeros())?;
                 let velocity = solver.velocity(&nodes)?;
                 sample(grid, &velocity, x, Vector::zeros())?
             }
-            Solver::FreeSpace => {
-                let amounts: Vec<Tensor<D>> =
-                    lost.iter().zip(m.iter().zip(rho)).map(|(w, (m, rho))| w * (m / rho)).collect();
-                free_space_velocity(x, x, &amounts, 0.5 * self.dx)
-            }
-            &Solver::Row { axis, period } => {
-                let amounts: Vec<Tensor<D>> =
-                    lost.iter().zip(m.iter().zip(rho)).map(|(w, (m, rho))| w * (m / rho)).collect();
-                periodic_row_velocity(x, x, &amounts, 0.5 * self.dx, axis, period)
-            }
+            Solver::FreeSpace => free_space_velocity(x, x, &amounts(1.0), 0.5 * self.dx),
+            &Solver::Row { axis, period } => periodic_row_velocity(x, x, &amounts(1.0), 0.5 * self.dx, axis, period),
         };
         let set = system.particles_mut().get_mut(&self.fluid)?;
         for (v, dv) in set.vector_mut(names::VELOCITY)?.iter_mut().zip(&correction) {

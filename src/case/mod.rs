@@ -122,8 +122,9 @@ pub trait Case<const D: usize> {
     }
 
     /// The box the fluid fills, if its walls are the box's faces across the domain's bounded
-    /// axes (a cavity, a channel): where remeshing stops its lattice. `None` (the default)
-    /// for a case with bodies, other walls or a free surface, which remeshing refuses.
+    /// axes (a cavity, a channel; bodies inside it are the case's other solid sets): where
+    /// remeshing stops its lattice. `None` (the default) for a case with other walls, which
+    /// remeshing refuses.
     fn walled_box(&self) -> Option<WalledBox<D>> {
         None
     }

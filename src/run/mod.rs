@@ -343,8 +343,8 @@ where
         if !fluid.solids.is_empty() && walled_box.is_none() {
             return Err(format!(
                 "--remesh-every: the case `{}` has walls that are not the faces of a box, and the lattice would put \
-                 fluid particles inside them (remeshing takes flows in a periodic box or in a box with plane walls, \
-                 with bodies inside or not: cavity, channel, poiseuille, driven-box)",
+                 fluid particles inside them (remeshing takes flows in a periodic box or in a box with plane walls \
+                 that the case names, with bodies inside or not)",
                 case.name()
             ));
         }

@@ -180,40 +180,28 @@ fn bad_correction_settings_are_one_line_errors() {
     assert!(e.ends_with("periodic along some axes only, in 3D"), "{e}");
 }
 
+/// `line` with α = 0 is `line` without the correction bit for bit in `measure`; with α = 0.05
+/// `measure` grows (the vorticity the viscosity took is put back).
+fn restores_vorticity(line: &str, measure: &str) {
+    let plain = run(line);
+    let zero = run(&format!("{line} --vorticity-correction 0"));
+    assert_eq!(plain[measure], zero[measure]);
+    let corrected = run(&format!("{line} --vorticity-correction 0.05"));
+    assert!(corrected[measure].is_finite());
+    assert!(corrected[measure] > plain[measure], "{measure}: {} against {}", corrected[measure], plain[measure]);
+}
+
 #[test]
 fn in_a_channel_the_row_sum_restores_vorticity() {
     // The channel (periodic along x, walls across): the stream function is the sum over
-    // each particle's row of images. α = 0 adds exactly nothing; α > 0 puts back vorticity the
-    // viscosity took in the start-up from rest, and the flow is faster.
-    let line = "sph run channel --ny 10 --start rest --re-tau 10 --tf 0.5 --skin 0";
-    let plain = run(line);
-    let zero = run(&format!("{line} --vorticity-correction 0"));
-    assert_eq!(plain["bulk_velocity"], zero["bulk_velocity"]);
-    let corrected = run(&format!("{line} --vorticity-correction 0.05"));
-    assert!(
-        corrected["bulk_velocity"] > plain["bulk_velocity"],
-        "{} against {}",
-        corrected["bulk_velocity"],
-        plain["bulk_velocity"]
-    );
+    // each particle's row of images; in the start-up from rest the flow gets faster.
+    restores_vorticity("sph run channel --ny 10 --start rest --re-tau 10 --tf 0.5 --skin 0", "bulk_velocity");
 }
 
 #[test]
 fn in_a_box_bounded_on_every_side_the_free_space_sum_restores_vorticity() {
     // The lid-driven cavity (no periodic axis): the correction's stream function is the
-    // Biot–Savart sum. α = 0 adds exactly nothing (without a skin, so that the after-step
-    // search leaves the rebuilds alone); α > 0 puts back vorticity the viscosity took, and
-    // the flow keeps more energy.
-    let line = "sph run cavity --nx 16 --re 1000 --tf 0.5 --skin 0";
-    let plain = run(line);
-    let zero = run(&format!("{line} --vorticity-correction 0"));
-    assert_eq!(plain["kinetic_energy"], zero["kinetic_energy"]);
-    let corrected = run(&format!("{line} --vorticity-correction 0.05"));
-    assert!(corrected["kinetic_energy"].is_finite());
-    assert!(
-        corrected["kinetic_energy"] > plain["kinetic_energy"],
-        "{} against {}",
-        corrected["kinetic_energy"],
-        plain["kinetic_energy"]
-    );
+    // Biot–Savart sum, and the flow keeps more energy. (Without a skin, so that the
+    // after-step search leaves the rebuilds alone and α = 0 is the scheme bit for bit.)
+    restores_vorticity("sph run cavity --nx 16 --re 1000 --tf 0.5 --skin 0", "kinetic_energy");
 }

@@ -121,11 +121,6 @@ impl<const D: usize> Lattice<D> {
             .collect()
     }
 
-    /// Whether the lattice is periodic along `axis` (no walls across it).
-    pub fn is_periodic_axis(&self, axis: usize) -> bool {
-        !self.walled[axis]
-    }
-
     /// Whether node `node` (a linear index of [`grid`](Self::grid)) is inside the box.
     pub fn is_inside(&self, node: usize) -> bool {
         let index = self.grid.multi(node);
@@ -158,40 +153,47 @@ impl<const D: usize> Lattice<D> {
         }
         let solid = Deposit::new(&self.grid, &inside)?.of(&vec![1.0; inside.len()], 0.0)?;
         let is_covered = |g: usize| self.is_inside(g) && solid[g] > 0.0 && (solid[g] > fluid[g] || mass[g] <= least);
-        let n = self.grid.shape();
         let mut covered = Vec::new();
         for g in (0..self.grid.len()).filter(|&g| is_covered(g)) {
-            let centre = self.grid.multi(g);
             let mut best: Option<(f64, usize)> = None;
             for offset in 0..5usize.pow(D as u32) {
-                let mut index = centre;
-                let mut code = offset;
-                let mut valid = true;
-                for a in 0..D {
-                    let step = (code % 5) as i64 - 2;
-                    code /= 5;
-                    let k = index[a] as i64 + step;
-                    if self.walled[a] {
-                        valid &= (0..n[a] as i64).contains(&k);
-                        index[a] = k.clamp(0, n[a] as i64 - 1) as usize;
-                    } else {
-                        index[a] = k.rem_euclid(n[a] as i64) as usize;
-                    }
+                // The offsets in {−2, …, 2}^D, in a fixed order.
+                let steps: [i64; D] = std::array::from_fn(|a| (offset / 5usize.pow(a as u32) % 5) as i64 - 2);
+                let Some(target) = self.offset(g, steps) else { continue };
+                if is_covered(target) {
+                    continue;
                 }
-                let target = self.grid.linear(index);
-                if valid && self.is_inside(target) && !is_covered(target) {
-                    let better = match best {
-                        None => true,
-                        Some((count, at)) => fluid[target] > count || (fluid[target] == count && target < at),
-                    };
-                    if better {
-                        best = Some((fluid[target], target));
-                    }
+                let better = match best {
+                    None => true,
+                    Some((count, at)) => fluid[target] > count || (fluid[target] == count && target < at),
+                };
+                if better {
+                    best = Some((fluid[target], target));
                 }
             }
             covered.push((g, best.map(|(_, target)| target)));
         }
         Ok(covered)
+    }
+
+    /// The node `steps` away from `node` (linear indices), wrapped along the periodic axes;
+    /// `None` if it is beyond a wall.
+    pub fn offset(&self, node: usize, steps: [i64; D]) -> Option<usize> {
+        let n = self.grid.shape();
+        let mut index = self.grid.multi(node);
+        for a in 0..D {
+            let k = index[a] as i64 + steps[a];
+            index[a] = if self.walled[a] {
+                if !(0..n[a] as i64).contains(&k) {
+                    return None;
+                }
+                k as usize
+            } else {
+                k.rem_euclid(n[a] as i64) as usize
+            };
+        }
+        let target = self.grid.linear(index);
+        self.is_inside(target).then_some(target)
     }
 
     /// Moves what is on each covered node to its taker (see [`covered`](Self::covered)) and

@@ -159,18 +159,14 @@ impl<const D: usize> Stage<D> for Remesh<D> {
         let elapsed = first(set, TIME_SINCE_REMESH).unwrap_or(0.0) + dt;
         if steps < self.every {
             set.set_constant(STEPS_SINCE_REMESH, vec![steps as f64]);
-            if self.smagorinsky.is_some() {
-                set.set_constant(TIME_SINCE_REMESH, vec![elapsed]);
-            }
+            set.set_constant(TIME_SINCE_REMESH, vec![elapsed]);
             return Ok(());
         }
         set.set_constant(STEPS_SINCE_REMESH, vec![0.0]);
-        if self.smagorinsky.is_some() {
-            set.set_constant(TIME_SINCE_REMESH, vec![0.0]);
-        }
+        set.set_constant(TIME_SINCE_REMESH, vec![0.0]);
+        let remeshings = first(set, REMESHINGS).unwrap_or(0.0) + 1.0;
+        set.set_constant(REMESHINGS, vec![remeshings]);
         let diffusion = self.smagorinsky.map(|cs| MeshSmagorinsky { cs, tau: elapsed });
-        let done = set.constant(REMESHINGS).and_then(|c| c.first().copied()).unwrap_or(0.0);
-        set.set_constant(REMESHINGS, vec![done + 1.0]);
         let lattice = self.lattice(system)?;
         let mut solids = Vec::new();
         for body in &self.bodies {
@@ -213,14 +209,6 @@ pub fn remesh_around<const D: usize>(
         .map(|(name, _)| name.to_string())
         .filter(|name| ![names::POSITION, names::MASS, LISTED_POSITION, ID].contains(&name.as_str()))
         .collect();
-    let mut carried = Vec::new();
-    for name in &names {
-        carried.push(match set.data(name)? {
-            PropertyData::Scalar(q) => Carried::Scalar(amounts(&deposit, lattice, &m, q, 0.0)?),
-            PropertyData::Vector(q) => Carried::Vector(amounts(&deposit, lattice, &m, q, Vector::zeros())?),
-            PropertyData::Tensor(q) => Carried::Tensor(amounts(&deposit, lattice, &m, q, Tensor::zeros())?),
-        });
-    }
     lattice.fold(&mut nodes, 0.0);
     let mean = m.iter().sum::<f64>() / m.len() as f64;
     let covered = if solids.is_empty() {
@@ -231,13 +219,14 @@ pub fn remesh_around<const D: usize>(
         lattice.covered(solids, &count, &nodes, EMPTY_NODE * mean)?
     };
     lattice.uncover(&mut nodes, &covered, 0.0);
-    for amounts in &mut carried {
-        match amounts {
-            Carried::Scalar(Amounts::OnNodes(q)) => lattice.uncover(q, &covered, 0.0),
-            Carried::Vector(Amounts::OnNodes(q)) => lattice.uncover(q, &covered, Vector::zeros()),
-            Carried::Tensor(Amounts::OnNodes(q)) => lattice.uncover(q, &covered, Tensor::zeros()),
-            _ => {}
-        }
+    let on_nodes = Transfer { deposit: &deposit, lattice, covered: &covered, m: &m };
+    let mut carried = Vec::new();
+    for name in &names {
+        carried.push(match set.data(name)? {
+            PropertyData::Scalar(q) => Carried::Scalar(on_nodes.amounts(q, 0.0)?),
+            PropertyData::Vector(q) => Carried::Vector(on_nodes.amounts(q, Vector::zeros())?),
+            PropertyData::Tensor(q) => Carried::Tensor(on_nodes.amounts(q, Tensor::zeros())?),
+        });
     }
     // A covered node's mass is 0 now: the filter drops it.
     let kept: Vec<usize> = (0..grid.len()).filter(|&g| lattice.is_inside(g) && nodes[g] > EMPTY_NODE * mean).collect();
@@ -309,24 +298,31 @@ impl<T: Amount> Amounts<T> {
     }
 }
 
-/// The property `values` of the particles of mass `m` as [`Amounts`]: uniform where every
-/// particle has the same value, otherwise deposited and folded at the walls.
-fn amounts<const D: usize, T: Amount + PartialEq>(
-    deposit: &Deposit<D>,
-    lattice: &Lattice<D>,
-    m: &[f64],
-    values: &[T],
-    zero: T,
-) -> Result<Amounts<T>> {
-    if let Some(first) = values.first()
-        && values.iter().all(|v| v == first)
-    {
-        return Ok(Amounts::Uniform(*first));
+/// What takes a property of the particles to the nodes: their binning, the lattice's walls and
+/// the nodes bodies cover, and the particles' masses.
+struct Transfer<'a, const D: usize> {
+    deposit: &'a Deposit<'a, D>,
+    lattice: &'a Lattice<D>,
+    covered: &'a [(usize, Option<usize>)],
+    m: &'a [f64],
+}
+
+impl<const D: usize> Transfer<'_, D> {
+    /// The property `values` as [`Amounts`]: uniform where every particle has the same value,
+    /// otherwise Σ m q deposited, folded at the walls and moved off the covered nodes, as the
+    /// mass was.
+    fn amounts<T: Amount + PartialEq>(&self, values: &[T], zero: T) -> Result<Amounts<T>> {
+        if let Some(first) = values.first()
+            && values.iter().all(|v| v == first)
+        {
+            return Ok(Amounts::Uniform(*first));
+        }
+        let weighted: Vec<T> = values.iter().zip(self.m).map(|(q, m)| *q * *m).collect();
+        let mut sums = self.deposit.of(&weighted, zero)?;
+        self.lattice.fold(&mut sums, zero);
+        self.lattice.uncover(&mut sums, self.covered, zero);
+        Ok(Amounts::OnNodes(sums))
     }
-    let weighted: Vec<T> = values.iter().zip(m).map(|(q, m)| *q * *m).collect();
-    let mut sums = deposit.of(&weighted, zero)?;
-    lattice.fold(&mut sums, zero);
-    Ok(Amounts::OnNodes(sums))
 }
 
 #[cfg(test)]

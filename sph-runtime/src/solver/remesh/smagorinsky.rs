@@ -49,26 +49,16 @@ impl MeshSmagorinsky {
         }
         // The kept neighbour of each kept node along each axis, each way (None: a wall, a body
         // or an empty node).
-        let n = grid.shape();
         let neighbour = |g: usize, axis: usize, step: i64| -> Option<usize> {
-            let mut index = grid.multi(g);
-            let k = index[axis] as i64 + step;
-            index[axis] = if lattice.is_periodic_axis(axis) {
-                k.rem_euclid(n[axis] as i64) as usize
-            } else if (0..n[axis] as i64).contains(&k) {
-                k as usize
-            } else {
-                return None;
-            };
-            let target = grid.linear(index);
-            (lattice.is_inside(target) && slot[target] != usize::MAX).then_some(slot[target])
+            let target = lattice.offset(g, std::array::from_fn(|a| if a == axis { step } else { 0 }))?;
+            (slot[target] != usize::MAX).then_some(slot[target])
         };
         let next: Vec<[[Option<usize>; 2]; D]> =
             kept.iter().map(|&g| std::array::from_fn(|a| [neighbour(g, a, -1), neighbour(g, a, 1)])).collect();
         let mut done = 0.0;
         let mut substeps = 0;
         while done < self.tau && substeps < MOST_SUBSTEPS {
-            // Central differences at the nodes, a neighbour across a wall replaced by the node.
+            // Central differences at the nodes, one-sided next to a wall or a body.
             let gradient: Vec<Tensor<D>> = (0..kept.len())
                 .into_par_iter()
                 .map(|k| {

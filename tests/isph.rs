@@ -7,8 +7,9 @@ mod common;
 use common::last_snapshot;
 use equations::basic::PressureGradient;
 use equations::delta::FreeSurfaceIndicator;
-use equations::isph::{ProjectVelocity, VelocityDivergence, WallVelocityDivergence};
-use equations::walls::MirrorWallPressureGradient;
+use equations::gradient::{CorrectedKernelGradient, CorrectionMatrix, PressureFieldGradient};
+use equations::isph::{ProjectVelocity, SurfacePressureForce, VelocityDivergence, WallVelocityDivergence};
+use equations::walls::{MirrorWallPressureFieldGradient, MirrorWallPressureGradient};
 use schemes::isph::PressurePoisson;
 use schemes::{PressureEquation, Projection};
 use sph::run::simulate_line;
@@ -298,6 +299,78 @@ fn an_open_column_under_gravity_has_the_hydrostatic_pressure_below_its_free_surf
     assert!(worst < 0.02 * g, "the pressure is off the hydrostatic line by up to {worst} of ρgH");
 }
 
+#[test]
+fn the_renormalised_gradient_holds_a_film_one_particle_thick_on_the_floor() {
+    // One row of fluid particles on a floor (periodic in x), all on the surface (p = 0): the
+    // symmetric gradient against the mirrored wall pressure sums half a support and holds
+    // half their weight; the renormalised one (the surface particles' force in the
+    // scheme) is exact for the linear mirrored pressure and holds all of it.
+    let (n, g, dt) = (20, 1.0, 0.01);
+    let dx = 1.0 / n as f64;
+    let mut fluid = ParticleSet::new("fluid", n);
+    let x: Vec<Vector<2>> = (0..n).map(|i| Vector::<2>::new((i as f64 + 0.5) * dx, 0.5 * dx)).collect();
+    fluid.set_vector("x", x).unwrap().set_vector("v", vec![Vector::zeros(); n]).unwrap();
+    fluid.set_scalar("m", vec![dx * dx; n]).unwrap().set_scalar("h", vec![1.3 * dx; n]).unwrap();
+    fluid.set_scalar("rho", vec![1.0; n]).unwrap().set_scalar("p", vec![0.0; n]).unwrap();
+    let floor = sph::cases::build::lattice(Vector::<2>::new(0.0, -4.0 * dx), [n, 4], dx);
+    let count = floor.len();
+    let mut wall = ParticleSet::new("wall", count);
+    wall.set_vector("x", floor).unwrap().set_vector("v", vec![Vector::zeros(); count]).unwrap();
+    wall.set_vector("acc", vec![Vector::zeros(); count]).unwrap();
+    wall.set_scalar("m", vec![dx * dx; count]).unwrap().set_scalar("h", vec![1.3 * dx; count]).unwrap();
+    wall.set_scalar("rho", vec![1.0; count]).unwrap();
+    let mut particles = Particles::new();
+    particles.add(fluid).unwrap();
+    particles.add(wall).unwrap();
+    let domain = Domain::new(Vector::<2>::new(0.0, -4.0 * dx), Vector::<2>::new(1.0, 1.0), [true, false]).unwrap();
+    let mut system = System::new(particles, domain, 3.0).unwrap();
+    let set = system.particles_mut().get_mut("fluid").unwrap();
+    for (name, kind) in [
+        ("acc", PropertyKind::Vector),
+        ("lsurface", PropertyKind::Tensor),
+        ("lmat", PropertyKind::Tensor),
+        ("gradc", PropertyKind::Vector),
+        ("gradp", PropertyKind::Vector),
+        ("lambda", PropertyKind::Scalar),
+    ] {
+        set.add_property(name, kind).unwrap();
+    }
+    let gravity = Vector::<2>::new(0.0, -g);
+    let mut run = |mut stage: Box<dyn Stage<2>>| stage.run(&mut system, 0.0, dt).unwrap();
+    run(Group::new(
+        "free surface",
+        "fluid",
+        &["fluid", "wall"],
+        QuinticSpline,
+        (FreeSurfaceIndicator, CorrectionMatrix),
+    )
+    .boxed());
+    run(Group::new("pressure gradient", "fluid", &["fluid"], QuinticSpline, (PressureGradient,)).boxed());
+    let mirror = MirrorWallPressureGradient { g: gravity, ramp: 0.0 };
+    run(Group::new("walls", "fluid", &["wall"], QuinticSpline, (mirror,)).boxed());
+    let symmetric = system.particles().get("fluid").unwrap().vector("acc").unwrap()[0];
+    let gradient = MirrorWallPressureFieldGradient { g: gravity, ramp: 0.0 };
+    let mut run = |mut stage: Box<dyn Stage<2>>| stage.run(&mut system, 0.0, dt).unwrap();
+    run(Group::new(
+        "surface gradient",
+        "fluid",
+        &["fluid"],
+        QuinticSpline,
+        (CorrectedKernelGradient, PressureFieldGradient),
+    )
+    .with_sources(&["wall"], (CorrectedKernelGradient, gradient))
+    .boxed());
+    run(Group::new("surface force", "fluid", &[], QuinticSpline, (SurfacePressureForce { surface: 0.75 },)).boxed());
+    let set = system.particles().get("fluid").unwrap();
+    let (acc, lambda) = (set.vector("acc").unwrap(), set.scalar("lambda").unwrap());
+    assert!(lambda.iter().all(|&l| l < 0.75), "a row on a floor is all surface: λ = {}", lambda[0]);
+    // The symmetric form held 0.5003 of the weight when written.
+    assert!(symmetric.y < 0.6 * g, "the symmetric form held {} g", symmetric.y);
+    for a in acc {
+        assert!((a - Vector::<2>::new(0.0, g)).norm() < 1e-9 * g, "the renormalised force is {a}, not g ŷ");
+    }
+}
+
 /// The summary of `sph run tgv2d --scheme isph ...` with `options`.
 fn tgv2d(options: &str) -> sph::driver::Summary {
     let line = format!("sph run tgv2d --scheme isph --re 100 --quiet {options}");
@@ -324,6 +397,36 @@ fn the_cavity_with_walls_reaches_ghias_centre_lines() {
     let s = simulate_line(line).unwrap_or_else(|e| panic!("{line}: {e}"));
     assert!(s["ghia_rms_error_u"] < 0.032, "rms error of u {}", s["ghia_rms_error_u"]);
     assert!(s["ghia_rms_error_v"] < 0.022, "rms error of v {}", s["ghia_rms_error_v"]);
+}
+
+#[test]
+fn the_dam_break_front_runs_within_the_experiments_scatter() {
+    // nx = 20, Re = 100 (δ⁺'s artificial viscosity is Re ≈ 90), to T = 3, with and without
+    // Smagorinsky's model: relative rms of Z against all the experimental points 4.0 % when
+    // written (4.1 % at nx = 30, 4.3 % at 60: docs/validation.md); the experiments differ by
+    // up to 6.6 %, the bound.
+    for model in ["none", "smagorinsky"] {
+        let line =
+            format!("sph run dam-break --scheme isph --nx 20 --re 100 --outputs 44 --turbulence {model} --quiet");
+        let s = simulate_line(&line).unwrap_or_else(|e| panic!("{line}: {e}"));
+        assert!(s["front_rms_relative_error"] < 0.066, "{model}: {}", s["front_rms_relative_error"]);
+        assert!(s["front_rms_error"] < 0.2, "{model}: {} a", s["front_rms_error"]);
+        assert_eq!(model == "none", s["mean_eddy_viscosity"] == 0.0, "{model}: ν_t {}", s["mean_eddy_viscosity"]);
+    }
+}
+
+#[test]
+fn twenty_dam_break_steps_are_pinned() {
+    // The free surface's parts: λ and the correction matrix at r*, p = 0 on the surface,
+    // the excess-only density relaxation, the renormalised force on the surface particles,
+    // the shift's free-surface filter, the walls' extrapolated pressure.
+    let line = "sph run dam-break --scheme isph --nx 12 --re 100 --max-steps 20 --quiet";
+    let s = simulate_line(line).unwrap_or_else(|e| panic!("{line}: {e}"));
+    assert_eq!(s.steps, 20);
+    insta::assert_snapshot!(format!(
+        "t = {:.7e}, kinetic energy = {:.7e}, max|v| = {:.7e}\n",
+        s.t_final, s["kinetic_energy"], s["max_velocity"]
+    ));
 }
 
 #[test]
@@ -362,7 +465,7 @@ fn what_isph_cannot_run_is_refused_with_the_reason() {
         }
     };
     refused("sph run tgv2d --scheme isph --integrator pec", &["--integrator pec", "`--integrator euler` only"]);
-    refused("sph run dam-break --scheme isph", &["went through the floor", "the schemes for free surfaces are"]);
+    refused("sph run dam-break --scheme isph", &["cannot run an inviscid free surface", "`--re`"]);
     refused("sph run tgv2d --scheme isph --density-relaxation 1.5", &["between 0 (none) and 1"]);
     refused(
         "sph run tgv2d --scheme isph --pressure-equation density-invariant --density-relaxation 0.1",

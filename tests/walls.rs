@@ -46,12 +46,12 @@ fn wall_settings_where_they_do_not_belong_are_one_line_errors() {
         (
             "sph run hydrostatic-tank --scheme edac",
             "the scheme `edac` cannot run a free surface: its background pressure, which the transport velocity \
-             needs, would pull the surface apart; the schemes for free surfaces are wcsph, delta-plus",
+             needs, would pull the surface apart; the schemes for free surfaces are wcsph, delta-plus, isph",
         ),
         (
             "sph run hydrostatic-tank --scheme tvf",
             "the scheme `tvf` cannot run a free surface: its background pressure, which the transport velocity \
-             needs, would pull the surface apart; the schemes for free surfaces are wcsph, delta-plus",
+             needs, would pull the surface apart; the schemes for free surfaces are wcsph, delta-plus, isph",
         ),
     ] {
         let e = simulate_line(&format!("{line} --max-steps 1 --quiet")).unwrap_err();

@@ -117,16 +117,18 @@ pub fn check(
         let why = match name {
             SchemeName::DeltaLes => "its particle shifting has no free-surface treatment yet",
             SchemeName::LesSph => "its closure has no free-surface treatment",
-            SchemeName::Isph => {
-                "its free-surface (Dirichlet) condition holds a column at rest but the dam break's particles \
-                 went through the floor (docs/validation.md)"
-            }
             _ => "its background pressure, which the transport velocity needs, would pull the surface apart",
         };
         return Err(format!(
             "the scheme `{name}` cannot run a free surface: {why}; the schemes for free surfaces are {}",
             takes.join(", ")
         ));
+    }
+    if p.free_surface && name == SchemeName::Isph && p.nu == 0.0 {
+        return Err("the scheme `isph` cannot run an inviscid free surface: it has no artificial viscosity, and \
+             without one the dam break's front ran ahead and blew up at T = 1.8 (docs/validation.md); give the \
+             flow a viscosity (`--re`; δ⁺'s artificial viscosity α = 0.1 is ν = α h c0/8, Re ≈ 90 at nx = 30)"
+            .into());
     }
     if !p.solids.is_empty() && !name.takes_walls() {
         let takes: Vec<&str> = SchemeName::ALL.iter().filter(|s| s.takes_walls()).map(|s| s.name()).collect();

@@ -115,11 +115,11 @@ impl SchemeName {
     }
 
     /// True when the scheme runs flows with a free surface (its pressure may fall to zero at
-    /// the surface): the continuity schemes. EDAC here is its transport-velocity form for
-    /// internal flows, TVF needs its background pressure, and ISPH's free-surface condition
-    /// does not yet hold the surface particles at a wall.
+    /// the surface): the continuity schemes and ISPH (p = 0 on the surface particles). EDAC
+    /// here is its transport-velocity form for internal flows, and TVF needs its background
+    /// pressure.
     pub fn takes_free_surface(self) -> bool {
-        matches!(self, SchemeName::Wcsph | SchemeName::DeltaPlus)
+        matches!(self, SchemeName::Wcsph | SchemeName::DeltaPlus | SchemeName::Isph)
     }
 
     /// The name on the command line.

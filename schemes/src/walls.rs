@@ -74,6 +74,21 @@ pub fn ghost_velocity_stages<const D: usize, K: Kernel<D>>(p: &FluidParameters, 
         .collect()
 }
 
+/// For each solid set of `p`, the stage that writes its pressure, Adami's extrapolation from
+/// the fluid, and nothing else: for a scheme whose forces take the walls' pressure another
+/// way (ISPH's mirrored pressure, pair by pair), so that what reads a wall's `p` (a case's
+/// diagnostics, the snapshots) sees the wall pressure the fluid's implies.
+pub fn pressure_stages<const D: usize, K: Kernel<D>>(p: &FluidParameters, kernel: K) -> Vec<Box<dyn Stage<D>>> {
+    let pressure = AdamiWallPressure { g: p.body_force::<D>(), ramp: p.body_force_ramp, clip_negative: p.free_surface };
+    p.solids
+        .iter()
+        .map(|solid| {
+            let name = format!("{solid} pressure");
+            Group::new(&name, solid, &[p.fluid.as_str()], kernel, (WallWeight, pressure)).boxed()
+        })
+        .collect()
+}
+
 /// The stage of one solid set: its kernel weight, pressure, ghost velocity and density from
 /// the fluid, in one sweep.
 fn wall<const D: usize, K: Kernel<D>, G: Equation<D> + 'static, R: Equation<D> + 'static>(

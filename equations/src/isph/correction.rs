@@ -33,6 +33,30 @@ impl ProjectVelocity {
     }
 }
 
+/// The correction's pressure force at the free surface: −⟨∇p⟩_i/ρ_i, the renormalised
+/// (Bonet & Lok 1999) gradient of the pressure field, in place of the symmetric form's for the
+/// particles whose support is emptier than `surface` (λ of
+/// [`FreeSurfaceIndicator`](crate::delta::FreeSurfaceIndicator)). A surface particle has
+/// p = 0 and about half a support: the symmetric gradient sums the half there is, and against
+/// a wall it held about half the particle's weight, so that the dam break's front went
+/// through the floor; the renormalised gradient is exact for a linear pressure on any
+/// support and holds it. Inside the fluid the symmetric form stays (it conserves momentum).
+/// Reads `lambda`, `gradp`, `rho`; writes `acc` (after the pressure gradient's groups).
+#[derive(Debug, Clone, Copy)]
+pub struct SurfacePressureForce {
+    /// The λ below which a particle is on the surface.
+    pub surface: f64,
+}
+
+#[equation]
+impl SurfacePressureForce {
+    fn post_loop(&self, d_acc: &mut Vector<D>, d_gradp: Vector<D>, d_rho: f64, d_lambda: f64) {
+        if d_lambda < self.surface {
+            *d_acc = -d_gradp / d_rho;
+        }
+    }
+}
+
 /// The shifting of ISPH's particles after the correction and the velocity they carry: the
 /// displacement δr_i = Δt · `shift`, `shift` a shift per unit time ([`DeltaPlusShifting`],
 /// Sun et al. 2017 eq. 26, with CFL · Ma per unit time: the scheme sets it), and the velocity

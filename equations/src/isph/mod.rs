@@ -8,5 +8,5 @@
 mod correction;
 mod divergence;
 
-pub use correction::{ProjectVelocity, ResetAcceleration, ShiftWithVelocity};
+pub use correction::{ProjectVelocity, ResetAcceleration, ShiftWithVelocity, SurfacePressureForce};
 pub use divergence::{VelocityDivergence, WallVelocityDivergence};

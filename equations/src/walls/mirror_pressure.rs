@@ -63,3 +63,40 @@ impl<const D: usize> MirrorWallPressureGradient<D> {
         *d_acc -= dwij * (s_m * factor);
     }
 }
+
+/// The walls' part of the pressure field's gradient ⟨∇p⟩_i = Σ_j (p_j − p_i) 𝒱_j ∇_i W_ij
+/// ([`PressureFieldGradient`](crate::gradient::PressureFieldGradient), the fluid's part)
+/// against the mirrored wall pressure of [`mirror_pressure_difference`]:
+///
+/// ⟨∇p⟩_i += Σ_w (p_w|_i − p_i) 𝒱_w ∇_i W_iw,
+///
+/// renormalised after [`CorrectedKernelGradient`](crate::gradient::CorrectedKernelGradient):
+/// exact then for the hydrostatic pressure however little fluid the particle has around it.
+/// Run with the wall sets as sources beside the fluid's `PressureFieldGradient`. Reads `rho`
+/// at the fluid, `m`, `rho`, `acc` at the wall; adds to `gradp`.
+#[derive(Debug, Clone, Copy)]
+pub struct MirrorWallPressureFieldGradient<const D: usize> {
+    /// The body force per unit mass g.
+    pub g: Vector<D>,
+    /// The time over which g is switched on, as the fluid's body force.
+    pub ramp: f64,
+}
+
+#[equation]
+impl<const D: usize> MirrorWallPressureFieldGradient<D> {
+    #[allow(clippy::too_many_arguments)]
+    fn interact(
+        &self,
+        d_gradp: &mut Vector<D>,
+        d_rho: f64,
+        s_m: f64,
+        s_rho: f64,
+        s_acc: Vector<D>,
+        xij: Vector<D>,
+        dwij: Vector<D>,
+        t: f64,
+    ) {
+        let g = self.g * crate::basic::ramp_factor(t, self.ramp);
+        *d_gradp += dwij * (mirror_pressure_difference(g, s_acc, d_rho, xij) * s_m / s_rho);
+    }
+}

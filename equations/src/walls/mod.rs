@@ -15,6 +15,6 @@ mod pressure;
 mod viscosity;
 
 pub use inverse_eos::{InverseLinearEquationOfState, InverseTaitEquationOfState};
-pub use mirror_pressure::{MirrorWallPressureGradient, mirror_pressure_difference};
+pub use mirror_pressure::{MirrorWallPressureFieldGradient, MirrorWallPressureGradient, mirror_pressure_difference};
 pub use pressure::{AdamiGhostVelocity, AdamiWallPressure, WallWeight};
 pub use viscosity::{MorrisWallViscosity, TvfWallViscosity};

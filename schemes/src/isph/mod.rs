@@ -24,16 +24,21 @@
 //! the model's term, and with the solids as sources Morris' viscosity against the ghost
 //! velocity. The Euler integrator then takes v to u* and x to r*, and after the step:
 //! `density` (density-invariant; ← fluid and solids) or `divergence` (divergence-free; the
-//! fluid's own, with the number density over fluid and solids when relaxed), `pressure`
-//! (the walls' Neumann condition in its right-hand side, [`PressurePoisson`]),
-//! `pressure gradient`, with walls `wall pressure gradient` (fluid ← solids: the mirrored
-//! wall pressure), `correction` (fluid), which moves the particles, `shift` (fluid ← fluid
-//! and solids, which complete the concentration: the shift and the velocity gradient) and
-//! `shifting`.
+//! fluid's own, with the number density over fluid and solids when relaxed), with a free
+//! surface `free surface` (← fluid and solids: λ, which marks the surface particles, and the
+//! correction matrix), `pressure` (the walls' Neumann condition in its right-hand side, the
+//! surface's p = 0, [`PressurePoisson`]), with walls `<wall> pressure` (Adami's
+//! extrapolation into the walls' `p`, for the diagnostics and snapshots that read it: the
+//! forces take the mirrored pressure), `pressure gradient`, with walls `wall pressure
+//! gradient` (fluid ← solids: the mirrored wall pressure), with a free surface `surface
+//! pressure gradient` and `surface pressure force` (the renormalised gradient at the surface
+//! particles, [`SurfacePressureForce`]), `correction` (fluid), which moves the particles,
+//! `shift` (fluid ← fluid and solids, which complete the concentration: the shift and the
+//! velocity gradient), with a free surface `free-surface shifting` (δ⁺'s: none on the
+//! surface, along it near it) and `shifting`.
 //!
-//! A free surface it refuses ([`crate::check`]): [`PressurePoisson::with_free_surface`]'s
-//! Dirichlet condition holds a column at rest, but in the dam break the particles went
-//! through the floor (docs/validation.md).
+//! A free surface takes a viscosity ([`crate::check`]): the scheme has no artificial one, and
+//! the inviscid dam break's front ran ahead and blew up (docs/validation.md).
 //!
 //! No sound speed limits the step: [`time_step`] is the CFL, viscous and force limits of an
 //! incompressible flow. The density stays ρ0 in the divergence-free form; the
@@ -45,12 +50,13 @@ use std::fmt;
 use std::str::FromStr;
 
 use equations::basic::{MorrisViscosity, NumberDensity, PressureGradient, SummationDensity};
-use equations::delta::DeltaPlusShifting;
-use equations::gradient::VelocityGradient;
+use equations::delta::{DeltaPlusShifting, FreeSurfaceIndicator, FreeSurfaceShifting};
+use equations::gradient::{CorrectedKernelGradient, CorrectionMatrix, PressureFieldGradient, VelocityGradient};
 use equations::isph::{
-    ProjectVelocity, ResetAcceleration, ShiftWithVelocity, VelocityDivergence, WallVelocityDivergence,
+    ProjectVelocity, ResetAcceleration, ShiftWithVelocity, SurfacePressureForce, VelocityDivergence,
+    WallVelocityDivergence,
 };
-use equations::walls::{MirrorWallPressureGradient, MorrisWallViscosity};
+use equations::walls::{MirrorWallPressureFieldGradient, MirrorWallPressureGradient, MorrisWallViscosity};
 use sph_runtime::Kernel;
 use sph_runtime::dsl::{Group, Nothing};
 use sph_runtime::integrator::{Integrated, Integrator, IntegratorKind};
@@ -167,6 +173,9 @@ pub fn time_step(p: &FluidParameters) -> f64 {
 /// error was 0.016 where 0.5 gives 0.012 at h = Δx (docs/validation.md).
 pub const SHIFT_PER_STEP: f64 = 0.5;
 
+/// Below this λ of [`FreeSurfaceIndicator`] a particle is on the free surface: p = 0.
+pub const FREE_SURFACE: f64 = 0.75;
+
 /// The scheme.
 pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, kernel: K, model: &M) -> Scheme<D> {
     let fluid = p.fluid.as_str();
@@ -201,24 +210,52 @@ pub fn scheme<const D: usize, K: Kernel<D>, M: Model<D>>(p: &FluidParameters, ke
         PressureEquation::DensityInvariant => Group::new("density", fluid, &all, kernel, (SummationDensity,)).boxed(),
     };
     let projection = Projection { density_relaxation: Some(p.projection.relaxation(p)), ..p.projection };
-    let pressure = PressurePoisson::new(fluid, kernel, projection, p.rho0)
+    let mut pressure = PressurePoisson::new(fluid, kernel, projection, p.rho0)
         .with_walls(&solids, &p.body_force, p.body_force_ramp)
         .with_lattice::<D>(p.dx, p.h);
+    if p.free_surface {
+        pressure = pressure.with_free_surface(FREE_SURFACE);
+    }
     // The shift per unit time, U/(2h) for δ⁺'s CFL · Ma: see `SHIFT_PER_STEP`.
     let shifting = DeltaPlusShifting::new(&kernel, p.dx, p.h, SHIFT_PER_STEP * p.velocity_scale / p.h, 1.0);
-    scheme.post_step.extend([
-        right_hand_side,
-        Box::new(pressure),
-        Group::new("pressure gradient", fluid, &[fluid], kernel, (PressureGradient,)).boxed(),
-    ]);
+    scheme.post_step.push(right_hand_side);
+    if p.free_surface {
+        scheme
+            .post_step
+            .push(Group::new("free surface", fluid, &all, kernel, (FreeSurfaceIndicator, CorrectionMatrix)).boxed());
+    }
+    scheme.post_step.push(Box::new(pressure));
+    // The walls' pressure for what reads it (the forces take the mirrored one).
+    scheme.post_step.extend(walls::pressure_stages(p, kernel));
+    scheme.post_step.push(Group::new("pressure gradient", fluid, &[fluid], kernel, (PressureGradient,)).boxed());
     if !solids.is_empty() {
         let mirror = MirrorWallPressureGradient { g: p.body_force::<D>(), ramp: p.body_force_ramp };
         scheme.post_step.push(Group::new("wall pressure gradient", fluid, &solids, kernel, (mirror,)).boxed());
     }
+    if p.free_surface {
+        let gradient = MirrorWallPressureFieldGradient { g: p.body_force::<D>(), ramp: p.body_force_ramp };
+        scheme.post_step.push(
+            Group::new(
+                "surface pressure gradient",
+                fluid,
+                &[fluid],
+                kernel,
+                (CorrectedKernelGradient, PressureFieldGradient),
+            )
+            .with_sources(&solids, (CorrectedKernelGradient, gradient))
+            .boxed(),
+        );
+        let force = SurfacePressureForce { surface: FREE_SURFACE };
+        scheme.post_step.push(Group::new("surface pressure force", fluid, &[], kernel, (force,)).boxed());
+    }
     scheme.post_step.extend([
         Group::new("correction", fluid, &[], kernel, (ProjectVelocity,)).update_nnps(true).boxed(),
         Group::new("shift", fluid, &all, kernel, (shifting, VelocityGradient)).boxed(),
-        Group::new("shifting", fluid, &[], kernel, (ShiftWithVelocity,)).update_nnps(true).boxed(),
     ]);
+    if p.free_surface {
+        let filter = FreeSurfaceShifting::default();
+        scheme.post_step.push(Group::new("free-surface shifting", fluid, &[], kernel, (filter,)).boxed());
+    }
+    scheme.post_step.push(Group::new("shifting", fluid, &[], kernel, (ShiftWithVelocity,)).update_nnps(true).boxed());
     crate::model::with_model(scheme, p, kernel, model)
 }

@@ -119,7 +119,10 @@ impl<K> PressurePoisson<K> {
     /// A fluid with a free surface: the particles whose support is emptier than `threshold`
     /// (the least eigenvalue λ of [`FreeSurfaceIndicator`](equations::delta::FreeSurfaceIndicator),
     /// 1 inside the fluid, about ½ on a flat surface) have p = 0 (Dirichlet), and the
-    /// matrix is definite.
+    /// matrix is definite. The density relaxation then counts an excess of the number density
+    /// only (n* > n₀, a particle pressed into a wall or its neighbours): the truncated support
+    /// of the particles near the surface reads as a deficit, and relaxing it made the dam
+    /// break's pressure −1.2 ρg·2a where the flow's is 0 to 0.8 (docs/validation.md).
     pub fn with_free_surface(mut self, threshold: f64) -> Self {
         self.surface = Some(threshold);
         self
@@ -383,7 +386,14 @@ impl<const D: usize, K: Kernel<D>> Stage<D> for PressurePoisson<K> {
                 // Against the lattice's own number density: the kernel's sum over a lattice is
                 // not exactly 1/Δx^D, and that bias over Δt² would be a pressure.
                 let reference = self.lattice_number_density;
-                let density_error = |i: usize| (reference - number_density[i]) / (reference * dt * dt);
+                // With a free surface only an excess counts: the truncated support near the
+                // surface reads as a deficit that is no density error.
+                let free_surface = self.surface.is_some();
+                let density_error = |i: usize| {
+                    let deficit = reference - number_density[i];
+                    let deficit = if free_surface { deficit.min(0.0) } else { deficit };
+                    deficit / (reference * dt * dt)
+                };
                 (0..set.len()).map(|i| -m[i] * (divv[i] / dt + alpha * density_error(i))).collect()
             }
             PressureEquation::DivergenceFree => {

@@ -22,6 +22,19 @@ pub fn mirror_pressure_difference<const D: usize>(
     -fluid_rho * (g - wall_acc).dot(&x_fluid_wall)
 }
 
+/// [`mirror_pressure_difference`] at time `t`, with `g` switched on over `ramp` as the
+/// fluid's body force: what the correction's two wall equations take.
+fn ramped_mirror_difference<const D: usize>(
+    g: Vector<D>,
+    ramp: f64,
+    t: f64,
+    wall_acc: Vector<D>,
+    fluid_rho: f64,
+    x_fluid_wall: Vector<D>,
+) -> f64 {
+    mirror_pressure_difference(g * crate::basic::ramp_factor(t, ramp), wall_acc, fluid_rho, x_fluid_wall)
+}
+
 /// The symmetric pressure gradient (survey eq. 2.34) against a wall whose pressure is, for
 /// each fluid particle i, i's own continued into the wall by the projection's Neumann
 /// condition ([`mirror_pressure_difference`]):
@@ -57,8 +70,7 @@ impl<const D: usize> MirrorWallPressureGradient<D> {
         dwij: Vector<D>,
         t: f64,
     ) {
-        let g = self.g * crate::basic::ramp_factor(t, self.ramp);
-        let wall_p = d_p + mirror_pressure_difference(g, s_acc, d_rho, xij);
+        let wall_p = d_p + ramped_mirror_difference(self.g, self.ramp, t, s_acc, d_rho, xij);
         let factor = d_p / (d_rho * d_rho) + wall_p / (s_rho * s_rho);
         *d_acc -= dwij * (s_m * factor);
     }
@@ -96,7 +108,6 @@ impl<const D: usize> MirrorWallPressureFieldGradient<D> {
         dwij: Vector<D>,
         t: f64,
     ) {
-        let g = self.g * crate::basic::ramp_factor(t, self.ramp);
-        *d_gradp += dwij * (mirror_pressure_difference(g, s_acc, d_rho, xij) * s_m / s_rho);
+        *d_gradp += dwij * (ramped_mirror_difference(self.g, self.ramp, t, s_acc, d_rho, xij) * s_m / s_rho);
     }
 }

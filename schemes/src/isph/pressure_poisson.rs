@@ -2,6 +2,7 @@
 //! neighbour list and solved by the conjugate gradient.
 
 use equations::walls::mirror_pressure_difference;
+use rayon::prelude::*;
 use sph_runtime::dsl::{Access, EquationInfo, Iterations, PairNeeds, Phase, Phases, Side, Stage, System};
 use sph_runtime::linear::{NullSpace, SolverSettings, SparseRows, conjugate_gradient};
 use sph_runtime::particles::names;
@@ -9,6 +10,8 @@ use sph_runtime::{Kernel, ParticleSet, PropertyKind, Result, SphError, Vector};
 
 use super::{PressureEquation, Projection};
 
+/// Fluid rows per task of the walls' right-hand-side terms (a few dozen wall pairs each).
+const ROWS_PER_TASK: usize = 256;
 /// The property the divergence-free right-hand side reads: (∇·u*)_i.
 pub const VELOCITY_DIVERGENCE: &str = "divv";
 /// The pressure.
@@ -293,14 +296,16 @@ impl<K> PressurePoisson<K> {
                 wall.scalar(names::SMOOTHING_LENGTH)?,
             );
             let list = lists.get(dst, index).expect("the neighbour list was ensured");
-            for (i, rhs) in rhs.iter_mut().enumerate() {
+            // Row by row in parallel, each row's sum in its neighbour list's order: the same
+            // bits for any number of threads.
+            rhs.par_iter_mut().enumerate().with_min_len(ROWS_PER_TASK).for_each(|(i, rhs)| {
                 for &w in list.neighbours(i) {
                     let w = w as usize;
                     let xiw = domain.min_image(x[i] - xw[w]);
                     let c = coefficient(&self.kernel, xiw, m[i], mw[w], rho[i], rhow[w], h[i], hw[w]);
                     *rhs -= c * mirror_pressure_difference(g, accw[w], rho[i], xiw);
                 }
-            }
+            });
         }
         Ok(())
     }

@@ -268,6 +268,10 @@ pub struct RunArgs {
     /// dx-sqrt-d (DualSPHysics' Δx/√d) or h.
     #[arg(long)]
     pub filter_width: Option<String>,
+    /// The model's constant: C_s of smagorinsky, sps and smag-mcg (default 0.12) and of
+    /// wall-smagorinsky (0.1), C_w of wale (0.325), C_σ of sigma (1.35).
+    #[arg(long, allow_negative_numbers = true)]
+    pub model_constant: Option<f64>,
     /// Mixing length L_m of the mixing-length model, a length of the flow (required by it).
     #[arg(long, allow_negative_numbers = true)]
     pub mixing_length: Option<f64>,

@@ -94,3 +94,59 @@ fn isotropic_turbulence_starts_at_the_measured_energy_and_decays() {
     // The whole box's kinetic energy: 737.145 at t = 0.
     assert!(s["kinetic_energy"] < 0.99 * 737.145, "{}", s["kinetic_energy"]);
 }
+
+#[test]
+fn a_precursors_field_is_rescaled_to_the_measured_spectrum() {
+    use sph::case::Values;
+    use sph::cases::isotropic3d::{Isotropic3d, PARAMETERS};
+    // A precursor of 10 steps at 16³ from the random field, then the case started from it.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().display();
+    simulate_line(&format!("sph run isotropic3d --nx 16 --max-steps 10 --outputs 1 --quiet --out {out}")).unwrap();
+    let snapshot = dir.path().join("isotropic3d_10.hdf5");
+    let path = snapshot.to_str().unwrap();
+    let values = Values::parse(&PARAMETERS, [("nx", "16"), ("from", path)]).unwrap();
+    let case = Isotropic3d::from_values(&values).unwrap();
+    let particles = case.particles().unwrap();
+    let fluid = particles.get("fluid").unwrap();
+    // On the lattice, the FFT's grid, every shell 1..=7 has the measured energy exactly.
+    let grid = sph_runtime::analysis::Grid::<3>::cube(16, 0.5 * case.dx(), 2.0 * std::f64::consts::PI, true).unwrap();
+    let mut field = sph_runtime::analysis::VectorField::zeros(grid);
+    for (x, v) in fluid.vector("x").unwrap().iter().zip(fluid.vector("v").unwrap()) {
+        let index = [0, 1, 2].map(|a| ((x[a] - 0.5 * case.dx()) / case.dx()).round() as usize);
+        for a in 0..3 {
+            field.components[a][grid.linear(index)] = v[a];
+        }
+    }
+    let spectrum = sph_runtime::analysis::energy_spectrum(&field).unwrap();
+    for k in 1..=7 {
+        let e = case.initial_shell_energy(k);
+        assert!((spectrum.energy[k] / e - 1.0).abs() < 1e-11, "shell {k}: {} against {e}", spectrum.energy[k]);
+    }
+    // The phases are the precursor's: 10 steps on from the random field, the rescaled field
+    // is still the random one but for the interpolation and the steps.
+    let start = Isotropic3d::new(16, 1).unwrap().particles().unwrap();
+    let correlation = |a: &[sph_runtime::Vector<3>], b: &[sph_runtime::Vector<3>]| {
+        let dot: f64 = a.iter().zip(b).map(|(a, b)| a.dot(b)).sum();
+        let norm = |v: &[sph_runtime::Vector<3>]| v.iter().map(|v| v.norm_squared()).sum::<f64>().sqrt();
+        dot / (norm(a) * norm(b))
+    };
+    let rescaled = fluid.vector("v").unwrap();
+    let random = start.get("fluid").unwrap().vector("v").unwrap();
+    let c = correlation(rescaled, random);
+    assert!(c > 0.95, "correlation with the random start {c}");
+    // A snapshot of another case is refused.
+    simulate_line(&format!("sph run tgv3d --nx 8 --max-steps 1 --outputs 1 --quiet --out {out}/tgv")).unwrap();
+    let other = dir.path().join("tgv/tgv3d_1.hdf5");
+    let values = Values::parse(&PARAMETERS, [("nx", "16"), ("from", other.to_str().unwrap())]).unwrap();
+    let err = Isotropic3d::from_values(&values).unwrap_err();
+    assert!(err.contains("the snapshot is of a `tgv3d` run, not of an isotropic3d run"), "{err}");
+}
+
+#[test]
+fn bad_isotropic_settings_are_one_line_errors() {
+    let err = simulate_line("sph run isotropic3d --nx 16 --shells 8 --quiet").unwrap_err();
+    assert_eq!(err, "--shells 8: the lattice of nx = 16 carries shells up to 7 (one below its Nyquist, nx/2)");
+    let err = simulate_line("sph run isotropic3d --nx 16 --from /no/such.hdf5 --quiet").unwrap_err();
+    assert!(err.contains("--from /no/such.hdf5: no such file"), "{err}");
+}

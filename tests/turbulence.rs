@@ -103,6 +103,31 @@ fn the_filter_width_scales_the_eddy_viscosity() {
 }
 
 #[test]
+fn the_model_constant_scales_the_eddy_viscosity() {
+    // ν_t ∝ C_s² for Smagorinsky's model (default 0.12): 0.24 gives 4 times; WALE's C_w likewise.
+    // After one PEC step the second evaluation sees velocities that the first's different ν_t
+    // changed a little, hence 1e-4 (measured 4.1e-5).
+    let line = "sph run tgv2d --scheme edac --nx 16 --re 10000 --max-steps 1";
+    for (model, default) in [("smagorinsky", 0.12), ("wale", 0.325)] {
+        let base = run(&format!("{line} --turbulence {model}"));
+        let doubled = run(&format!("{line} --turbulence {model} --model-constant {}", 2.0 * default));
+        let ratio = doubled["mean_eddy_viscosity"] / base["mean_eddy_viscosity"];
+        assert!((ratio / 4.0 - 1.0).abs() < 1e-4, "{model}: ratio {ratio}");
+    }
+    let err = |words: &str| try_run(&format!("{line} {words}")).unwrap_err();
+    assert_eq!(
+        err("--turbulence k-epsilon --model-constant 0.2"),
+        "--model-constant 0.2: `k-epsilon` has no constant to set (the models with one: smagorinsky, sps, \
+         wall-smagorinsky, wale, sigma, smag-mcg)"
+    );
+    assert_eq!(
+        err("--turbulence smagorinsky --model-constant -1"),
+        "--model-constant -1: C_s of `smagorinsky` must be positive (default 0.12)"
+    );
+    assert!(err("--model-constant 0.2").starts_with("--model-constant is a setting of a turbulence model"));
+}
+
+#[test]
 fn the_corrected_gradient_and_the_mixing_length_are_settings() {
     let line = "sph run tgv2d --scheme edac --nx 16 --re 10000 --max-steps 2";
     let plain = run(&format!("{line} --turbulence smagorinsky"));

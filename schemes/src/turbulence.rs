@@ -90,6 +90,20 @@ impl TurbulenceModel {
         TurbulenceModel::SmagMcg,
     ];
 
+    /// The model's constant, as its paper names it, and its default, for the eddy-viscosity
+    /// models that have one: C_s of the Smagorinsky family, C_w of WALE, C_σ of the σ-model.
+    pub fn constant(self) -> Option<(&'static str, f64)> {
+        match self {
+            TurbulenceModel::Smagorinsky | TurbulenceModel::Sps | TurbulenceModel::SmagMcg => {
+                Some(("C_s", Smagorinsky::new(1.0).cs))
+            }
+            TurbulenceModel::WallSmagorinsky => Some(("C_s", WallDampedSmagorinsky::new(1.0).cs)),
+            TurbulenceModel::Wale => Some(("C_w", Wale::new(1.0).cw)),
+            TurbulenceModel::Sigma => Some(("C_σ", Sigma::new(1.0).c_sigma)),
+            _ => None,
+        }
+    }
+
     /// The name on the command line.
     pub fn name(self) -> &'static str {
         match self {
@@ -221,6 +235,8 @@ pub struct Turbulence {
     pub initial_epsilon: Option<f64>,
     /// The seed of the Langevin model's random draws.
     pub seed: u64,
+    /// The model's constant ([`TurbulenceModel::constant`]) where it is not the default.
+    pub constant: Option<f64>,
 }
 
 impl Turbulence {
@@ -248,6 +264,7 @@ impl Turbulence {
             initial_k: None,
             initial_epsilon: None,
             seed: 1,
+            constant: None,
         }
     }
 
@@ -431,19 +448,23 @@ fn stages<const D: usize, K: Kernel<D>>(
     }
     let corrected = turbulence.corrected_gradient;
     let (sps, stress) = (SpsStress::new(delta), EddyViscosityStress);
+    let default = turbulence.model.constant().map_or(f64::NAN, |(_, c)| c);
+    let constant = turbulence.constant.unwrap_or(default);
+    let smagorinsky = Smagorinsky { cs: constant, ..Smagorinsky::new(delta) };
     let stage = match turbulence.model {
         TurbulenceModel::MixingLength => {
             let length = turbulence.mixing_length.expect("the mixing length, which `Turbulence::check` requires");
             gradient_stage(fluid, kernel, corrected, MixingLength { length }, Nothing)
         }
-        TurbulenceModel::Smagorinsky => gradient_stage(fluid, kernel, corrected, Smagorinsky::new(delta), stress),
-        TurbulenceModel::Sps => gradient_stage(fluid, kernel, corrected, Smagorinsky::new(delta), sps),
+        TurbulenceModel::Smagorinsky => gradient_stage(fluid, kernel, corrected, smagorinsky, stress),
+        TurbulenceModel::Sps => gradient_stage(fluid, kernel, corrected, smagorinsky, sps),
         TurbulenceModel::WallSmagorinsky => {
-            gradient_stage(fluid, kernel, corrected, WallDampedSmagorinsky::new(delta), stress)
+            let model = WallDampedSmagorinsky { cs: constant, ..WallDampedSmagorinsky::new(delta) };
+            gradient_stage(fluid, kernel, corrected, model, stress)
         }
-        TurbulenceModel::Wale => gradient_stage(fluid, kernel, corrected, Wale::new(delta), stress),
-        TurbulenceModel::Sigma => gradient_stage(fluid, kernel, corrected, Sigma::new(delta), stress),
-        TurbulenceModel::SmagMcg => gradient_stage(fluid, kernel, corrected, Smagorinsky::new(delta), Nothing),
+        TurbulenceModel::Wale => gradient_stage(fluid, kernel, corrected, Wale { cw: constant, delta }, stress),
+        TurbulenceModel::Sigma => gradient_stage(fluid, kernel, corrected, Sigma { c_sigma: constant, delta }, stress),
+        TurbulenceModel::SmagMcg => gradient_stage(fluid, kernel, corrected, smagorinsky, Nothing),
         TurbulenceModel::DeltaLes => return Model::<D>::stages(&crate::DeltaLesTerms, p, kernel),
         TurbulenceModel::SphEpsilon => {
             return Model::<D>::stages(&crate::Regularised::sph_epsilon(turbulence.epsilon), p, kernel);

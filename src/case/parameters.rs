@@ -29,6 +29,8 @@ pub enum Rule {
     Natural,
     /// One of the names.
     OneOf(&'static [&'static str]),
+    /// The path of a file that exists.
+    File,
 }
 
 /// One parameter of a case.
@@ -96,6 +98,13 @@ impl Parameter {
                 x if (lo..hi).contains(&x) => Ok(Value::Real(x)),
                 _ => Err(format!("--{name} {text}: {what} in [{lo}, {hi})")),
             },
+            Rule::File => {
+                if std::path::Path::new(text).is_file() {
+                    Ok(Value::Text(text.into()))
+                } else {
+                    Err(format!("--{name} {text}: no such file"))
+                }
+            }
             Rule::OneOf(names) => {
                 if names.contains(&text) {
                     Ok(Value::Text(text.into()))

@@ -10,24 +10,32 @@
 //! The particles start on the lattice of cell centres with a seeded, divergence-free random
 //! velocity (`sph_runtime::analysis::synthetic`) whose shell m carries E(m) of the first
 //! station exactly (log-log interpolation of the table, its first segment extended below
-//! κ = 0.15/cm), for every shell up to one below the lattice's Nyquist (nx/2 − 1), at rest
+//! κ = 0.15/cm), for every shell up to one below the lattice's Nyquist (nx/2 − 1) or up to
+//! `--shells M` (the field an LES starts from: the shells the kernel resolves), at rest
 //! pressure p = 0; `--spectrum passot-pouquet --k0 K` takes the model spectrum
 //! E(k) = 16 √(2/π) u0²/k0 (k/k0)⁴ e^{−2(k/k0)²} with the first station's u0 instead.
 //! c0 = 10 max|u|, h = Δx, the quintic spline.
 //!
 //! Diagnostics at every row and at the two stations: E_k of the particles. The summary's
 //! `energy_ratio_station2` and `energy_ratio_station3` are E_k at the stations over the
-//! measured energy of the shells the lattice carries, 1 ≤ m ≤ nx/2 − 1 (those the initial
-//! field fills: the ratio is 1 at t = 0). At t = 0 and at the stations the case also takes
+//! measured energy of the shells the initial field fills, 1 ≤ m ≤ nx/2 − 1 or `--shells`
+//! (the ratio is 1 at t = 0). At t = 0 and at the stations the case also takes
 //! the spectrum of the MLS interpolation of v onto the lattice's grid, for the figure; it is
 //! not used for the ratios, because the interpolation itself damps the shells near the
 //! kernel's wavenumber (to 36 % of the energy of shells 1–5 at 16³).
 
 use std::f64::consts::PI;
+use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
-use sph_runtime::analysis::{Grid, SyntheticField, SyntheticSpec};
+use sph_runtime::Kernel;
+use sph_runtime::analysis::interpolate::{Method, ParticleField, interpolate};
+use sph_runtime::analysis::{
+    Grid, SyntheticField, SyntheticSpec, VectorField, kernel_wavenumber, rescaled_to_spectrum,
+};
 use sph_runtime::dsl::System;
+use sph_runtime::io::{read_run_settings, read_snapshot};
+use sph_runtime::kernel::QuinticSpline;
 use sph_runtime::nnps::Domain;
 use sph_runtime::{Particles, Result, Vector};
 
@@ -38,7 +46,7 @@ use crate::case::{Case, Finished, Fluid, Parameter, Rule, Value, Values};
 use crate::plot::{self, Chart, Mark, Series};
 
 /// The case's parameters on the command line.
-pub const PARAMETERS: [Parameter; 6] = [
+pub const PARAMETERS: [Parameter; 8] = [
     Parameter::new(
         "nx",
         "Particles per side of the (2π)³ box (18π cm)",
@@ -52,6 +60,18 @@ pub const PARAMETERS: [Parameter; 6] = [
         Rule::OneOf(&["cbc", "passot-pouquet"]),
     ),
     Parameter::new("k0", "Shell of the Passot-Pouquet spectrum's peak", "4", Rule::Positive),
+    Parameter::optional(
+        "from",
+        "Start from the velocity of this snapshot of an isotropic3d run (a precursor from the random field), \
+         MLS-interpolated onto the lattice, made solenoidal and rescaled shell by shell to the spectrum: the phases \
+         of a developed cascade with the measured energies",
+        Rule::File,
+    ),
+    Parameter::optional(
+        "shells",
+        "Largest shell of the initial field and of the energy ratios (default nx/2 − 1, one below the lattice's Nyquist)",
+        Rule::AtLeast { min: 1, what: "the field needs at least shell 1" },
+    ),
     Parameter::new("seed", "Seed of the random phases and directions", "1", Rule::Natural),
     Parameter::smoothing_ratio("1"),
     Parameter::optional("c0", "Sound speed c0 (default 10 max|u| of the initial field)", Rule::Positive),
@@ -91,6 +111,10 @@ pub struct Isotropic3d {
     pub hdx: f64,
     /// Sound speed (`None`: 10 max|u|).
     pub c0: Option<f64>,
+    /// The largest shell of the initial field and of the ratios (`None`: nx/2 − 1).
+    pub shells: Option<usize>,
+    /// The snapshot of a precursor run whose phases the initial field takes (`None`: random).
+    pub from: Option<PathBuf>,
     /// The largest speed of the initial field (for c0 and the time step).
     max_speed: f64,
     /// The spectra computed at t = 0 and at the stations in this process, for the figure.
@@ -100,7 +124,7 @@ pub struct Isotropic3d {
 impl Isotropic3d {
     /// The case at resolution `nx` from the first station of Comte-Bellot & Corrsin.
     pub fn new(nx: usize, seed: u64) -> std::result::Result<Self, String> {
-        Self::with(nx, Spectrum::ComteBellotCorrsin, seed, 1.0, None)
+        Self::with(nx, Spectrum::ComteBellotCorrsin, seed, 1.0, None, None, None)
     }
 
     /// The case with the parameters of the command line.
@@ -110,16 +134,44 @@ impl Isotropic3d {
             _ => Spectrum::ComteBellotCorrsin,
         };
         let (nx, seed) = (values.integer("nx") as usize, values.integer("seed") as u64);
-        Self::with(nx, spectrum, seed, values.real("hdx"), values.optional_real("c0"))
+        let shells = values.get("shells").map(|_| values.integer("shells") as usize);
+        let from = values.get("from").map(|_| PathBuf::from(values.text("from")));
+        Self::with(nx, spectrum, seed, values.real("hdx"), values.optional_real("c0"), shells, from)
     }
 
     /// The case, its initial field drawn once for its largest speed.
-    fn with(nx: usize, spectrum: Spectrum, seed: u64, hdx: f64, c0: Option<f64>) -> std::result::Result<Self, String> {
+    fn with(
+        nx: usize,
+        spectrum: Spectrum,
+        seed: u64,
+        hdx: f64,
+        c0: Option<f64>,
+        shells: Option<usize>,
+        from: Option<PathBuf>,
+    ) -> std::result::Result<Self, String> {
+        let nyquist = (nx / 2).saturating_sub(1).max(1);
+        if let Some(m) = shells.filter(|&m| m > nyquist) {
+            return Err(format!(
+                "--shells {m}: the lattice of nx = {nx} carries shells up to {nyquist} (one below its Nyquist, nx/2)"
+            ));
+        }
         // The field is drawn on an nx³ grid here, before the driver's own memory check: about
         // 100 bytes a node with the FFT's buffers.
         let grid = crate::driver::memory::Estimate { particles: (nx as f64).powi(3), bytes_per_particle: 100.0 };
         grid.check(crate::driver::memory::available(), &format!("the initial field of `isotropic3d` at nx = {nx}"))?;
-        let mut case = Isotropic3d { nx, spectrum, seed, hdx, c0, max_speed: 1.0, spectra: Mutex::new(Vec::new()) };
+        if let Some(path) = &from {
+            let settings = read_run_settings(path).map_err(|e| format!("--from {}: {e}", path.display()))?;
+            let case = settings.as_ref().and_then(|s| s.iter().find(|(n, _)| n == "case")).map(|(_, v)| v.as_str());
+            if case != Some("isotropic3d") {
+                return Err(format!(
+                    "--from {}: the snapshot is {}, not of an isotropic3d run (a precursor of this case)",
+                    path.display(),
+                    case.map_or("of a run that does not record its case".to_string(), |c| format!("of a `{c}` run"))
+                ));
+            }
+        }
+        let mut case =
+            Isotropic3d { nx, spectrum, seed, hdx, c0, shells, from, max_speed: 1.0, spectra: Mutex::new(Vec::new()) };
         let v = case.velocities().map_err(|e| e.to_string())?;
         case.max_speed = v.iter().map(|v| v.norm()).fold(0.0, f64::max);
         Ok(case)
@@ -148,9 +200,9 @@ impl Isotropic3d {
         }
     }
 
-    /// The largest shell of the initial field, one below the lattice's Nyquist.
+    /// The largest shell of the initial field: `--shells`, or one below the lattice's Nyquist.
     pub fn largest_shell(&self) -> usize {
-        (self.nx / 2).saturating_sub(1).max(1)
+        self.shells.unwrap_or((self.nx / 2).saturating_sub(1).max(1))
     }
 
     /// The measured energy at station `station` (0, 1, 2) of the shells the lattice carries.
@@ -158,10 +210,37 @@ impl Isotropic3d {
         (1..=self.largest_shell()).map(|m| measured_shell_energy(station, m)).sum()
     }
 
-    /// The initial velocity at the particles (the lattice of cell centres, x fastest).
+    /// The initial velocity at the particles (the lattice of cell centres, x fastest): the
+    /// random field, or the precursor's rescaled.
     fn velocities(&self) -> Result<Vec<Vector<3>>> {
         let (n, dx) = (self.nx, self.dx());
-        let lo = Vector::<3>::repeat(0.5 * dx);
+        // The grid's nodes are the particles' positions.
+        let grid = Grid::cube(n, 0.5 * dx, 2.0 * PI, true)?;
+        let u = match &self.from {
+            Some(path) => self.precursor_field(path, &grid)?,
+            None => self.random_field(&grid)?,
+        };
+        Ok(lattice(Vector::zeros(), [n; 3], dx)
+            .iter()
+            .map(|x| {
+                let index = [0, 1, 2].map(|a| ((x[a] - 0.5 * dx) / dx).round() as usize % n);
+                u.at(grid.linear(index))
+            })
+            .collect())
+    }
+
+    /// The precursor's velocity at the nodes of `grid` (MLS), solenoidal, its shells rescaled
+    /// to the initial spectrum.
+    fn precursor_field(&self, path: &Path, grid: &Grid<3>) -> Result<VectorField<3>> {
+        let (particles, _) = read_snapshot::<3>(path)?;
+        let field = ParticleField::from_set(particles.get("fluid")?, "v")?;
+        let gridded = interpolate(&field, grid, Method::Mls, &QuinticSpline)?;
+        rescaled_to_spectrum(&gridded.field, |m| self.initial_shell_energy(m), self.largest_shell())
+    }
+
+    /// The seeded random field with the initial spectrum at the nodes of `grid`.
+    fn random_field(&self, grid: &Grid<3>) -> Result<VectorField<3>> {
+        let lo = Vector::<3>::repeat(0.5 * self.dx());
         let spec = SyntheticSpec {
             seed: self.seed,
             exponent: 0.0,
@@ -173,16 +252,39 @@ impl Isotropic3d {
         };
         let field =
             SyntheticField::with_shell_energies(spec, |m| if m == 0 { 0.0 } else { self.initial_shell_energy(m) })?;
-        // The grid's nodes are the particles' positions.
-        let grid = Grid::cube(n, 0.5 * dx, 2.0 * PI, true)?;
-        let u = field.on_grid(&grid)?;
-        Ok(lattice(Vector::zeros(), [n; 3], dx)
-            .iter()
-            .map(|x| {
-                let index = [0, 1, 2].map(|a| ((x[a] - 0.5 * dx) / dx).round() as usize % n);
-                u.at(grid.linear(index))
+        field.on_grid(grid)
+    }
+
+    /// The last shell the kernel resolves, below its wavenumber 2π/R (R = 3h, the support of
+    /// the quintic spline that interpolates the spectra): 10 at 32³, 21 at 64³.
+    pub fn resolved_shell(&self) -> usize {
+        (kernel_wavenumber(Kernel::<3>::support(&QuinticSpline, self.h())).floor() as usize)
+            .clamp(1, self.largest_shell())
+    }
+
+    /// `resolved_energy_ratio_station2/3`: the energy of the interpolated field's shells 1 to
+    /// [`resolved_shell`](Self::resolved_shell) at the station over the measured energy of the
+    /// same shells, divided by that ratio at t = 0 (the interpolation's own damping of the
+    /// lattice's field), so 1 at the start as the particles' ratio is. It counts only the
+    /// scales the kernel resolves: energy that has gone below the kernel (particle noise, to
+    /// which the smoothed velocity gradient and so the eddy viscosity are blind) is left out.
+    /// Only for a run that started in this process (the t = 0 spectrum is not in a restart).
+    fn resolved_energy_ratios(&self) -> Vec<(String, f64)> {
+        let spectra = self.spectra.lock().expect("not poisoned");
+        let resolved = self.resolved_shell();
+        let ratio = |station: usize, t: f64| {
+            let (_, spectrum) = spectra.iter().find(|(s, _)| (s - t).abs() < 1e-9)?;
+            let computed: f64 = spectrum.iter().take(resolved + 1).skip(1).sum();
+            let measured: f64 = (1..=resolved).map(|m| measured_shell_energy(station, m)).sum();
+            Some(computed / measured)
+        };
+        let Some(initial) = ratio(0, 0.0) else { return Vec::new() };
+        (1..3)
+            .filter_map(|station| {
+                let r = ratio(station, STATIONS[station - 1])?;
+                Some((format!("resolved_energy_ratio_station{}", station + 1), r / initial))
             })
-            .collect())
+            .collect()
     }
 
     /// The shell spectrum of the fluid's velocity, MLS-interpolated onto the lattice's grid.
@@ -227,6 +329,12 @@ impl Case<3> for Isotropic3d {
         ];
         if k0.is_finite() {
             values.push(("k0", Value::Real(k0)));
+        }
+        if let Some(m) = self.shells {
+            values.push(("shells", Value::Integer(m as i64)));
+        }
+        if let Some(path) = &self.from {
+            values.push(("from", Value::Text(path.display().to_string())));
         }
         Values::of(values)
     }
@@ -285,6 +393,9 @@ impl Case<3> for Isotropic3d {
                 }
             }
         }
+        if self.spectrum == Spectrum::ComteBellotCorrsin {
+            fields.extend(self.resolved_energy_ratios());
+        }
         if let Some(dir) = run.dir {
             self.figure(run, &dir.join("isotropic3d.png"))?;
         }
@@ -295,8 +406,15 @@ impl Case<3> for Isotropic3d {
 impl Isotropic3d {
     /// The measured and computed spectra (log-log), and the energy histories.
     fn figure(&self, run: &Finished<3>, path: &std::path::Path) -> std::result::Result<(), String> {
+        // Shells of round-off (those above the initial field's, at 1e-30) would stretch the
+        // axis over 30 decades: a curve is drawn down to 1e-10 of its largest value.
         let log = |points: Vec<(f64, f64)>| -> Vec<(f64, f64)> {
-            points.into_iter().filter(|p| p.0 > 0.0 && p.1 > 0.0).map(|(k, e)| (k.log10(), e.log10())).collect()
+            let largest = points.iter().map(|p| p.1).fold(0.0, f64::max);
+            points
+                .into_iter()
+                .filter(|p| p.0 > 0.0 && p.1 > 1e-10 * largest)
+                .map(|(k, e)| (k.log10(), e.log10()))
+                .collect()
         };
         let shells = self.largest_shell() + 1;
         let mut series: Vec<Series> = (0..3)

@@ -207,6 +207,9 @@ fn launch_of(args: &RunArgs) -> Result<Launch, String> {
         };
         settings.labels.push(("density_relaxation".into(), relaxation));
     }
+    if let Some(constant) = turbulence.as_ref().and_then(|t| t.constant) {
+        settings.labels.push(("model_constant".into(), constant.to_string()));
+    }
     if let Some(factor) = args.background_pressure {
         settings.labels.push(("background_pressure".into(), format!("{factor} rho0 c0^2")));
     }
@@ -306,6 +309,7 @@ fn turbulence(args: &RunArgs) -> Result<Option<Turbulence>, String> {
         // asked for.
         let given = [
             (args.filter_width.is_some(), "--filter-width"),
+            (args.model_constant.is_some(), "--model-constant"),
             (args.mixing_length.is_some(), "--mixing-length"),
             (args.initial_k.is_some(), "--initial-k"),
             (args.initial_epsilon.is_some(), "--initial-epsilon"),
@@ -334,6 +338,20 @@ fn turbulence(args: &RunArgs) -> Result<Option<Turbulence>, String> {
             }
             _ => turbulence.filter_width = width.parse()?,
         }
+    }
+    if let Some(value) = args.model_constant {
+        let Some((name, default)) = model.constant() else {
+            let with: Vec<&str> =
+                TurbulenceModel::ALL.iter().filter(|m| m.constant().is_some()).map(|m| m.name()).collect();
+            return Err(format!(
+                "--model-constant {value}: `{model}` has no constant to set (the models with one: {})",
+                with.join(", ")
+            ));
+        };
+        if !(value.is_finite() && value > 0.0) {
+            return Err(format!("--model-constant {value}: {name} of `{model}` must be positive (default {default})"));
+        }
+        turbulence.constant = Some(value);
     }
     let regularised = matches!(model, TurbulenceModel::SphEpsilon | TurbulenceModel::SphAlpha);
     if args.gradient_correction && regularised {

@@ -19,11 +19,13 @@ pub mod grid;
 pub mod interpolate;
 pub mod mesh;
 pub mod probe;
+pub mod rescale;
 pub mod spectrum;
 pub mod stream_function;
 pub mod synthetic;
 
 pub use fit::{SlopeFit, fit_slope};
 pub use grid::{Grid, ScalarField, VectorField};
+pub use rescale::rescaled_to_spectrum;
 pub use spectrum::{EnergySpectrum, SpectrumAnalyser, energy_spectrum, kernel_wavenumber};
 pub use synthetic::{SyntheticField, SyntheticSpec, jittered_lattice};

@@ -4,7 +4,7 @@
 use super::bins::SetCells;
 use super::check::{self, LargestH};
 use super::domain::Domain;
-use super::grid::Grid;
+use super::grid::{self, Grid};
 use crate::error::{Result, SphError};
 use crate::particles::{Particles, names};
 use crate::types::Vector;
@@ -24,10 +24,11 @@ pub struct NeighbourSearch<const D: usize> {
     pub(crate) domain: Domain<D>,
     pub(crate) radius_scale: f64,
     max_cells: usize,
-    /// The grid of the last successful rebuild; `None` before one, or after a failed one.
+    /// The grid of the last successful rebuild; `None` before one, or after a failed one. Its
+    /// cells are the support plus the skin wide in 2D, half that in 3D where the box is not
+    /// sparse ([`grid::FINE_REACH`]).
     pub(crate) grid: Option<Grid<D>>,
-    /// The largest support radius of the last rebuild (the grid's cells are at least this
-    /// plus the skin wide).
+    /// The largest support radius of the last rebuild.
     pub(crate) support: f64,
     /// How much farther than the support neighbour lists reach (see [`Self::set_skin`]).
     pub(crate) skin: f64,
@@ -78,7 +79,7 @@ impl<const D: usize> NeighbourSearch<D> {
     }
 
     /// The largest support radius of the last rebuild (`radius_scale` · max h), which the
-    /// cells are at least as wide as; 0 before a rebuild.
+    /// cells are at least as wide as (in 2D; in 3D, two cells are); 0 before a rebuild.
     pub fn support(&self) -> f64 {
         self.support
     }
@@ -185,8 +186,15 @@ impl<const D: usize> NeighbourSearch<D> {
         let radius_scale = self.radius_scale;
         check::periodic_lengths(&self.domain, radius_scale, largest, sets)?;
         let support = radius_scale * largest.h;
-        let grid = Grid::new(&self.domain, support + self.skin, self.max_cells)
-            .map_err(|cells| check::too_many_cells(&self.domain, radius_scale, largest, sets, cells, self.max_cells))?;
+        let particles: usize = sets.iter().map(|s| s.len()).sum();
+        let fine_limit = self.max_cells.min(grid::FINE_CELLS_PER_PARTICLE * particles.max(1));
+        let fine = (D >= 3).then(|| Grid::with_reach(&self.domain, support + self.skin, grid::FINE_REACH, fine_limit));
+        let grid = match fine {
+            Some(Ok(grid)) => grid,
+            _ => Grid::new(&self.domain, support + self.skin, self.max_cells).map_err(|cells| {
+                check::too_many_cells(&self.domain, radius_scale, largest, sets, cells, self.max_cells)
+            })?,
+        };
         self.sets.resize_with(sets.len(), SetCells::default);
         for ((set, cells), h) in sets.iter().zip(&mut self.sets).zip(h_max) {
             let x = set.vector(names::POSITION)?;

@@ -9,6 +9,18 @@ use crate::types::Vector;
 /// (up to about 10^8 cells per axis).
 pub(crate) const CELL_MARGIN: f64 = 1e-7;
 
+/// Cells per support radius (with the skin) on each axis that a 3D grid takes when it can: 2,
+/// so that a neighbour stencil reaches 2 cells on each side. With cells half the support wide
+/// and the stencil's cells beyond the support skipped, a support (with the skin) of 3.6 Δx has
+/// about 560 candidates, against 1320 for cells as wide as it (the sphere holds 195). In 2D
+/// cells stay a support wide (3 × 3 runs of consecutive cells cost less than the skipping),
+/// and so do 3D grids that would need more than [`FINE_CELLS_PER_PARTICLE`] cells a particle.
+pub(crate) const FINE_REACH: usize = 2;
+
+/// The most cells per particle a grid of half-support cells may have: a sparse box (a few
+/// particles in a large open domain) keeps cells a support wide, with 8 times fewer cells.
+pub(crate) const FINE_CELLS_PER_PARTICLE: usize = 4;
+
 /// Why a position cannot be binned.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Misplaced {
@@ -53,6 +65,8 @@ pub(crate) struct Grid<const D: usize> {
     inv_side: Vector<D>,
     periodic: [bool; D],
     cells: usize,
+    /// Cells per support: how many cells a neighbour stencil reaches on each side.
+    reach: usize,
 }
 
 impl<const D: usize> Grid<D> {
@@ -61,8 +75,14 @@ impl<const D: usize> Grid<D> {
     /// so the cells tile the period exactly. Fails with the number of cells it would need when
     /// that is more than `max_cells`.
     pub(crate) fn new(domain: &Domain<D>, support: f64, max_cells: usize) -> Result<Self, f64> {
+        Self::with_reach(domain, support, 1, max_cells)
+    }
+
+    /// The grid whose cells are at least `support / reach` wide, so that a stencil of `reach`
+    /// cells on each side covers the support; as [`new`](Self::new) otherwise.
+    pub(crate) fn with_reach(domain: &Domain<D>, support: f64, reach: usize, max_cells: usize) -> Result<Self, f64> {
         let length = domain.length();
-        let min_side = support * (1.0 + CELL_MARGIN);
+        let min_side = support / reach as f64 * (1.0 + CELL_MARGIN);
         let mut counts = [1.0f64; D];
         for a in 0..D {
             if support > 0.0 {
@@ -94,6 +114,7 @@ impl<const D: usize> Grid<D> {
             inv_side,
             periodic: domain.periodic_axes(),
             cells: stride,
+            reach,
         })
     }
 
@@ -110,6 +131,11 @@ impl<const D: usize> Grid<D> {
     /// The cell sides.
     pub(crate) fn side(&self) -> Vector<D> {
         self.side
+    }
+
+    /// How many cells a neighbour stencil reaches on each side: the cells per support.
+    pub(crate) fn stencil_reach(&self) -> usize {
+        self.reach
     }
 
     /// The linear cell of a particle position: wrapped on periodic axes (any distance
@@ -191,14 +217,16 @@ impl<const D: usize> Grid<D> {
         if cells.is_nan() || cells <= 1.0 { 1 } else { cells.min(self.dims[a] as f64) as usize }
     }
 
-    /// True when a pair found through the stencil (reach 1) around cell `k` may need its
-    /// periodic image: the stencil wraps around a periodic axis, or that axis has fewer than 6
-    /// cells. Otherwise two particles in the box and in the stencil are less than 2 cells, a
-    /// third of the period, apart on every periodic axis: the separation is its own minimum
-    /// image (bit for bit, since `min_image` leaves components under half a period alone), and
-    /// stays so for particles that moved by up to half a cell since binning.
-    pub(crate) fn needs_images(&self, k: &[usize; D]) -> bool {
-        (0..D).any(|a| self.periodic[a] && (self.dims[a] < 6 || k[a] == 0 || k[a] + 1 == self.dims[a]))
+    /// True when a pair found through the stencil of `reach` cells around cell `k` may need
+    /// its periodic image: the stencil wraps around a periodic axis, or that axis has fewer
+    /// than 2 `reach` + 4 cells. Otherwise two particles in the box and in the stencil are
+    /// less than `reach` + 1 cells, less than half the period less a cell, apart on every
+    /// periodic axis: the separation is its own minimum image (bit for bit, since `min_image`
+    /// leaves components under half a period alone), and stays so for particles that moved by
+    /// up to half a cell since binning.
+    pub(crate) fn needs_images(&self, k: &[usize; D], reach: usize) -> bool {
+        (0..D)
+            .any(|a| self.periodic[a] && (self.dims[a] < 2 * reach + 4 || k[a] < reach || k[a] + reach >= self.dims[a]))
     }
 
     /// The distinct coordinates within `reach` cells of coordinate `k` on axis `a`, each once:

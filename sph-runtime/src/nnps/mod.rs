@@ -4,10 +4,12 @@
 //!
 //! All particle sets (`fluid`, `wall`, ...) are binned into one regular grid over the
 //! [`Domain`], whose cells are at least the largest support radius wide
-//! (`radius_scale` · max h over all sets). On an axis of length `L` there are
-//! `floor(L / support)` cells, so on a periodic axis the cells tile the period exactly
-//! whatever the box size; every neighbour of a particle then lies in its own cell or in one
-//! of the `3^D` cells around it.
+//! (`radius_scale` · max h over all sets, plus the skin) in 2D and at least half that in 3D
+//! (unless that would make more than 4 cells a particle: a sparse box keeps whole cells).
+//! On an axis of length `L` there are `floor(L / side)` cells, so on a periodic axis the cells
+//! tile the period exactly whatever the box size; every neighbour of a particle then lies in
+//! its own cell or in one of the `3^D` cells around it, or, with half cells, within two cells
+//! of its own (the `5^3` cells of 3D).
 //!
 //! [`NeighbourSearch::rebuild`] bins every set with a stable counting sort, in parallel over
 //! parts of the set (one per thread): each part bins its particles and counts them per cell,
@@ -21,15 +23,15 @@
 //! the set keeps and swapping them in (so a rebuild allocates nothing), so that the particles
 //! of one cell, and of one row of cells, sit next to each other in memory. A set found already in cell
 //! order (a wall that does not move) is neither sorted nor reordered. The cell order is the
-//! **linear cell index with axis 0 fastest**, not a Morton curve. With cells as wide as the
-//! support, a stencil is only 3 cells wide, so what locality buys is contiguity, and the linear
-//! order gives the most of it: the three cells of a stencil row along axis 0 are consecutive in
-//! memory (one contiguous run of source particles per row, 3 runs in 2D, rows of 3 cells in
-//! 3D), consecutive destinations share the same stencil, and the sweep over destinations walks
-//! the rows of the grid in order, so the 3 (2D) or 9 (3D) rows in use stay in cache. A Morton
+//! **linear cell index with axis 0 fastest**, not a Morton curve. A stencil is only 3
+//! (2D) or 5 (3D) cells wide, so what locality buys is contiguity, and the linear order gives
+//! the most of it: the cells of a stencil row along axis 0 are consecutive in memory (one
+//! contiguous run of source particles per row, 3 runs in 2D, rows of 5 cells in 3D),
+//! consecutive destinations share the same stencil, and the sweep over destinations walks the
+//! rows of the grid in order, so the 3 (2D) or 25 (3D) rows in use stay in cache. A Morton
 //! order would keep rows of cells together only inside its blocks, split stencil rows into
 //! several runs and make the periodic wrap of a stencil irregular, for a gain in page locality
-//! that matters at grid sizes well beyond ours (10^6 particles in 3D: 33^3 cells).
+//! that matters at grid sizes well beyond ours (10^6 particles in 3D: 66^3 cells).
 //! [`NeighbourSearch::rebuild_in_place`] bins without reordering.
 //!
 //! [`NeighbourSearch::neighbour_list`] builds, in parallel over destinations, one compressed
@@ -42,9 +44,11 @@
 //! the same [`NeighbourList`] ([`NeighbourSearch::neighbour_list_into`]) reuses the blocks'
 //! memory. Destinations sorted by cell share the runs of source particles of their stencil,
 //! computed once per cell; sources in cell order are read as contiguous slices; away from
-//! the periodic boundaries the separations need no minimum image; and in 3D the edge and
-//! corner cells of the stencil that lie farther than the support from the destination are
-//! skipped (about a quarter of the candidates).
+//! the periodic boundaries the separations need no minimum image; and in 3D the cells of the
+//! stencil that lie farther than the support from the destination are skipped: with cells
+//! half the support wide, 560 candidates are left of a support (with the default skin) that
+//! holds 195 neighbours, against 1320 with cells a support wide and the stencil's edge and
+//! corner cells skipped (which took about half the neighbour search's time in tgv3d at 32³).
 //!
 //! # Periodic boundaries
 //!

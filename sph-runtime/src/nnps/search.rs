@@ -36,10 +36,10 @@ impl<const D: usize> NeighbourSearch<D> {
     /// over destinations.
     ///
     /// The result is exact for the positions and smoothing lengths of the last rebuild, and
-    /// still exact after each particle moved by at most half the excess of the cell side over
-    /// the support and the skin (the [`cell_sides`](Self::cell_sides) less the
-    /// [`support`](Self::support) and the [`skin`](Self::skin)) on every axis; beyond that,
-    /// pairs can be missed: rebuild after the particles move.
+    /// still exact after each particle moved by at most half the excess of the stencil's reach
+    /// over the support and the skin (the [`cell_sides`](Self::cell_sides), twice them where
+    /// 3D cells are half the support, less the [`support`](Self::support) and the [`skin`](Self::skin)) on every axis;
+    /// beyond that, pairs can be missed: rebuild after the particles move.
     ///
     /// # Panics
     ///
@@ -76,7 +76,8 @@ impl<const D: usize> NeighbourSearch<D> {
             radius_scale: self.radius_scale,
             src_h_max,
             skin: self.skin,
-            slack: (sides.min() - (self.support + self.skin)).max(0.0) + 1e-9 * sides.min(),
+            slack: (grid.stencil_reach() as f64 * sides.min() - (self.support + self.skin)).max(0.0)
+                + 1e-9 * sides.min(),
             in_box: d.cells.in_box && s.cells.in_box,
             src: &s,
         };
@@ -119,6 +120,9 @@ impl<const D: usize> NeighbourSearch<D> {
             });
         }
         let (rs, domain) = (self.radius_scale, &self.domain);
+        // No source's support exceeds this: a destination's at least as large is the pair's
+        // (max(rs hi, rs hj) = rs hi, bit for bit), and its row needs no source's h.
+        let src_support = rs * hs.par_iter().copied().with_min_len(MIN_LEN).reduce(|| 0.0, f64::max);
         list.fill(xd.len(), |first, block| {
             let mut found: Vec<u32> = Vec::new();
             for i in first..(first + ROWS_PER_BLOCK).min(xd.len()) {
@@ -127,11 +131,20 @@ impl<const D: usize> NeighbourSearch<D> {
                 let (xi, si) = (xd[i], rs * hd[i]);
                 // Without branches on the outcome, as in a list build.
                 let mut n = 0;
-                for &j in row {
-                    let r2 = domain.min_image(xi - xs[j as usize]).norm_squared();
-                    let s = si.max(rs * hs[j as usize]);
-                    found[n] = j;
-                    n += usize::from(r2 < s * s);
+                if si >= src_support {
+                    let si2 = si * si;
+                    for &j in row {
+                        let r2 = domain.min_image(xi - xs[j as usize]).norm_squared();
+                        found[n] = j;
+                        n += usize::from(r2 < si2);
+                    }
+                } else {
+                    for &j in row {
+                        let r2 = domain.min_image(xi - xs[j as usize]).norm_squared();
+                        let s = si.max(rs * hs[j as usize]);
+                        found[n] = j;
+                        n += usize::from(r2 < s * s);
+                    }
                 }
                 block.push_row(&found[..n]);
             }
@@ -286,7 +299,7 @@ impl<const D: usize> RowBuilder<'_, D> {
     fn fill_rows<const IN_ORDER: bool>(&self, dst: &SetView<'_, D>, rows: Range<usize>, block: &mut Block) {
         // The cells around the current destination cell; destinations sorted by cell share
         // them, so they are recomputed only when the cell changes.
-        let mut stencil: Vec<StencilCell<D>> = Vec::with_capacity(27);
+        let mut stencil: Vec<StencilCell<D>> = Vec::with_capacity((2 * self.grid.stencil_reach() + 1).pow(D as u32));
         let mut stencil_cell = u32::MAX;
         let mut cell_lo = Vector::<D>::zeros();
         let mut images = true;
@@ -300,12 +313,12 @@ impl<const D: usize> RowBuilder<'_, D> {
                 if found.len() < candidates {
                     found.resize(candidates, 0);
                 }
-                images = !self.in_box || self.grid.needs_images(&k);
+                images = !self.in_box || self.grid.needs_images(&k, self.grid.stencil_reach());
                 cell_lo = self.grid.cell_lo(&k);
                 stencil_cell = cell;
             }
             let (xi, hi) = (dst.x[i], dst.h[i]);
-            let faces = if skips_cells::<D>() { self.face_distances(&xi, &cell_lo) } else { [[0.0; 4]; D] };
+            let faces = if skips_cells::<D>() { self.face_distances(&xi, &cell_lo) } else { [[0.0; CODES]; D] };
             let n = if images {
                 self.row::<IN_ORDER, true>(xi, hi, &stencil, &faces, &mut found)
             } else {
@@ -315,14 +328,15 @@ impl<const D: usize> RowBuilder<'_, D> {
         }
     }
 
-    /// The non-empty source cells around cell coordinates `k`, ascending, each with its run
-    /// of particles and where it lies (see [`StencilCell`]), or, where cells are not skipped,
-    /// the runs of consecutive cells; gives the number of particles in them.
+    /// The non-empty source cells within the grid's stencil reach of cell coordinates `k`, ascending,
+    /// each with its run of particles and where it lies (see [`StencilCell`]), or, where
+    /// cells are not skipped, the runs of consecutive cells; gives the number of particles in
+    /// them.
     fn stencil(&self, k: &[usize; D], stencil: &mut Vec<StencilCell<D>>) -> usize {
         stencil.clear();
         let start = &self.src.cells.start;
         let dims = self.grid.dims();
-        let spans = self.grid.spans(k, &[1; D]);
+        let spans = self.grid.spans(k, &[self.grid.stencil_reach(); D]);
         let mut candidates = 0;
         self.grid.for_each_run(&spans, |first, last| {
             if !skips_cells::<D>() {
@@ -332,7 +346,7 @@ impl<const D: usize> RowBuilder<'_, D> {
                 match stencil.last_mut() {
                     _ if a == b => {}
                     Some(prev) if prev.run.1 == a => prev.run.1 = b,
-                    _ => stencil.push(StencilCell { run: (a, b), side: [SAME; D] }),
+                    _ => stencil.push(StencilCell { run: (a, b), side: [0; D] }),
                 }
                 return;
             }
@@ -344,17 +358,7 @@ impl<const D: usize> RowBuilder<'_, D> {
                 candidates += (b - a) as usize;
                 let kc = self.grid.coords(c);
                 let side = std::array::from_fn(|ax| {
-                    let (n, periodic) = (dims[ax], self.domain.is_periodic(ax));
-                    let below = if periodic { (k[ax] + n - 1) % n } else { k[ax].wrapping_sub(1) };
-                    if kc[ax] == k[ax] {
-                        SAME
-                    } else if periodic && n == 2 {
-                        EITHER
-                    } else if kc[ax] == below {
-                        BELOW
-                    } else {
-                        ABOVE
-                    }
+                    offset_code(k[ax], kc[ax], dims[ax], self.domain.is_periodic(ax), self.grid.stencil_reach())
                 });
                 stencil.push(StencilCell { run: (a, b), side });
             }
@@ -362,11 +366,11 @@ impl<const D: usize> RowBuilder<'_, D> {
         candidates
     }
 
-    /// The squared distances from `xi` to the cells beside its own (at `cell_lo`) on each
-    /// axis, indexed by [`StencilCell::side`]; never more than the true distances, also for a
-    /// particle that has left its cell since binning.
+    /// The squared distances from `xi` to the cells up to the stencil's reach from its own (at
+    /// `cell_lo`) on each axis, indexed by [`StencilCell::side`]; never more than the true
+    /// distances, also for a particle that has left its cell since binning.
     #[inline(always)]
-    fn face_distances(&self, xi: &Vector<D>, cell_lo: &Vector<D>) -> [[f64; 4]; D] {
+    fn face_distances(&self, xi: &Vector<D>, cell_lo: &Vector<D>) -> [[f64; CODES]; D] {
         let (side, length) = (self.grid.side(), self.domain.length());
         std::array::from_fn(|a| {
             let mut u = xi[a] - cell_lo[a];
@@ -376,17 +380,23 @@ impl<const D: usize> RowBuilder<'_, D> {
             if self.domain.is_periodic(a) && off_centre.abs() > 0.5 * length[a] {
                 u -= length[a] * (off_centre / length[a]).round();
             }
-            let below = u.max(0.0);
-            let above = (side[a] - u).max(0.0);
-            let either = below.min(above);
-            [0.0, below * below, above * above, either * either]
+            let mut table = [0.0; CODES];
+            let reach = self.grid.stencil_reach();
+            for m in 1..=reach {
+                let farther = (m - 1) as f64 * side[a];
+                let below = (u + farther).max(0.0);
+                let above = (side[a] - u + farther).max(0.0);
+                table[m] = below * below;
+                table[reach + m] = above * above;
+            }
+            table
         })
     }
 
     /// Writes the neighbours of a destination at `xi` with smoothing length `hi` to the front
     /// of `found` (as long as all candidates of `stencil`) and gives their number. In 3D, cells
-    /// whose distance from `xi` (from `faces`) exceeds the largest support are skipped: about a
-    /// quarter of the candidates, in the edge and corner cells of the stencil.
+    /// whose distance from `xi` (from `faces`) exceeds the largest support are skipped: of the
+    /// 5³ cells of half the support, those off the sphere's edges and corners.
     ///
     /// Without branches on the outcome: every candidate is written at the end of the kept ones
     /// and kept by advancing the count, since whether a candidate is in is hard to predict.
@@ -397,7 +407,7 @@ impl<const D: usize> RowBuilder<'_, D> {
         xi: Vector<D>,
         hi: f64,
         stencil: &[StencilCell<D>],
-        faces: &[[f64; 4]; D],
+        faces: &[[f64; CODES]; D],
         found: &mut [u32],
     ) -> usize {
         let rs = self.radius_scale;
@@ -441,27 +451,43 @@ impl<const D: usize> RowBuilder<'_, D> {
     }
 }
 
-/// True when stencil cells beyond the support are skipped: in 3D, where that saves about a
-/// quarter of the candidates (12 % of the time); in 2D it would save a tenth and costs more
-/// than it saves, so there runs of consecutive cells are scanned whole.
+/// True when stencil cells beyond the support are skipped: in 3D, where with cells half the
+/// support wide it leaves 560 candidates of 1 000 in the 5³ cells (with cells a support wide,
+/// skipping left 1320 of 1730); in 2D, with cells a support wide, it would save a tenth and
+/// cost more than it saves, so there runs of consecutive cells are scanned whole.
 const fn skips_cells<const D: usize>() -> bool {
     D >= 3
 }
 
-/// Where a stencil cell lies on one axis, relative to the destination's cell.
-const SAME: u8 = 0;
-/// The cell below (coordinate - 1).
-const BELOW: u8 = 1;
-/// The cell above (coordinate + 1).
-const ABOVE: u8 = 2;
-/// The other cell of a periodic axis of two cells: below and above at once.
-const EITHER: u8 = 3;
+/// The largest reach of a stencil, in cells on each side of its own.
+const MAX_REACH: usize = super::grid::FINE_REACH;
+
+/// The number of codes of [`offset_code`]: the cell itself, `MAX_REACH` below, `MAX_REACH` above.
+const CODES: usize = 2 * MAX_REACH + 1;
+
+/// Where stencil cell coordinate `kc` lies on one axis of `n` cells relative to the
+/// destination's `k`, as an index into [`RowBuilder::face_distances`]'s table: 0 for the same
+/// cell, m for m cells below, `reach` + m for m cells above. On a periodic axis so short
+/// that the cell is within reach both ways, 0: no skipping on that axis (never a neighbour
+/// missed, only fewer cells skipped).
+fn offset_code(k: usize, kc: usize, n: usize, periodic: bool, reach: usize) -> u8 {
+    let (below, above) =
+        if periodic { ((k + n - kc) % n, (kc + n - k) % n) } else { (k.wrapping_sub(kc), kc.wrapping_sub(k)) };
+    let code = if kc == k || (below <= reach && above <= reach) {
+        0
+    } else if below <= reach {
+        below
+    } else {
+        reach + above
+    };
+    code as u8
+}
 
 /// One source cell of a destination cell's stencil.
 #[derive(Debug, Clone, Copy)]
 struct StencilCell<const D: usize> {
     /// Its particles, `sorted[run.0..run.1]` (`run.0..run.1` themselves when in cell order).
     run: (u32, u32),
-    /// Where it lies on each axis: [`SAME`], [`BELOW`], [`ABOVE`] or [`EITHER`].
+    /// Where it lies on each axis ([`offset_code`]).
     side: [u8; D],
 }

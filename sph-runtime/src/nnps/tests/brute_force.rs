@@ -56,7 +56,8 @@ fn two_d_periodic_in_y_only_quintic_radius() {
 #[test]
 fn three_d_periodic_everywhere_non_cubic_variable_h() {
     let cells = check_case([0.0, 0.0, -0.3], [1.0, 0.7, 0.25], [true; 3], 2.0, &[("fluid", 2500, (0.03, 0.05))], 4);
-    assert_eq!(cells, [9, 6, 5]);
+    // Cells half the support (0.1) wide in 3D: 1 / 0.05 and 0.55 / 0.05 lose one to the margin.
+    assert_eq!(cells, [19, 13, 10]);
 }
 
 #[test]
@@ -79,7 +80,9 @@ fn boxes_of_two_to_three_support_radii() {
     assert_eq!(cells, [1, 2]);
     let cells =
         check_case([0.0, 0.0, 0.0], [0.45, 0.55, 0.9], [true, true, false], 2.0, &[("fluid", 800, (0.05, 0.1))], 9);
-    assert_eq!(cells, [2, 2, 4]);
+    // In 3D cells are half the support wide, so these axes hold 4 and 5 (the stencil of 5
+    // cells visits a periodic axis of 4 whole, once).
+    assert_eq!(cells, [4, 5, 8]);
 }
 
 #[test]
@@ -159,4 +162,12 @@ fn a_list_with_a_skin_keeps_every_pair_after_moves_under_half_the_skin() {
     }
     // The skin holds pairs beyond the support too.
     assert!(list.pairs() > pairs);
+}
+
+#[test]
+fn a_sparse_three_d_box_keeps_cells_a_support_wide() {
+    // 40 particles in a box of 2³ with support 0.2: cells half the support wide would be 20³,
+    // 200 a particle; the grid keeps cells a support wide (9 per axis), and finds every pair.
+    let cells = check_case([0.0; 3], [2.0; 3], [true; 3], 2.0, &[("fluid", 40, (0.05, 0.1))], 11);
+    assert_eq!(cells, [9, 9, 9]);
 }

@@ -99,10 +99,12 @@ fn isotropic_turbulence_starts_at_the_measured_energy_and_decays() {
 fn a_precursors_field_is_rescaled_to_the_measured_spectrum() {
     use sph::case::Values;
     use sph::cases::isotropic3d::{Isotropic3d, PARAMETERS};
-    // A precursor of 10 steps at 16³ from the random field, then the case started from it.
+    // A precursor of 10 steps at 16³ from the random field of seed 2, then the case (seed 1 by
+    // default) started from it.
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().display();
-    simulate_line(&format!("sph run isotropic3d --nx 16 --max-steps 10 --outputs 1 --quiet --out {out}")).unwrap();
+    simulate_line(&format!("sph run isotropic3d --nx 16 --seed 2 --max-steps 10 --outputs 1 --quiet --out {out}"))
+        .unwrap();
     let snapshot = dir.path().join("isotropic3d_10.hdf5");
     let path = snapshot.to_str().unwrap();
     let values = Values::parse(&PARAMETERS, [("nx", "16"), ("from", path)]).unwrap();
@@ -123,18 +125,21 @@ fn a_precursors_field_is_rescaled_to_the_measured_spectrum() {
         let e = case.initial_shell_energy(k);
         assert!((spectrum.energy[k] / e - 1.0).abs() < 1e-11, "shell {k}: {} against {e}", spectrum.energy[k]);
     }
-    // The phases are the precursor's: 10 steps on from the random field, the rescaled field
-    // is still the random one but for the interpolation and the steps.
-    let start = Isotropic3d::new(16, 1).unwrap().particles().unwrap();
+    // The phases are the precursor's: 10 steps on from the random field of seed 2, the
+    // rescaled field is still that field but for the interpolation and the steps, and owes
+    // nothing to the seed-1 field the case would draw without `--from`.
     let correlation = |a: &[sph_runtime::Vector<3>], b: &[sph_runtime::Vector<3>]| {
         let dot: f64 = a.iter().zip(b).map(|(a, b)| a.dot(b)).sum();
         let norm = |v: &[sph_runtime::Vector<3>]| v.iter().map(|v| v.norm_squared()).sum::<f64>().sqrt();
         dot / (norm(a) * norm(b))
     };
     let rescaled = fluid.vector("v").unwrap();
-    let random = start.get("fluid").unwrap().vector("v").unwrap();
-    let c = correlation(rescaled, random);
-    assert!(c > 0.95, "correlation with the random start {c}");
+    let random = |seed| {
+        Isotropic3d::new(16, seed).unwrap().particles().unwrap().get("fluid").unwrap().vector("v").unwrap().to_vec()
+    };
+    let (own, other) = (correlation(rescaled, &random(2)), correlation(rescaled, &random(1)));
+    assert!(own > 0.95, "correlation with the precursor's start {own}");
+    assert!(other.abs() < 0.1, "correlation with the field of another seed {other}");
     // A snapshot of another case is refused.
     simulate_line(&format!("sph run tgv3d --nx 8 --max-steps 1 --outputs 1 --quiet --out {out}/tgv")).unwrap();
     let other = dir.path().join("tgv/tgv3d_1.hdf5");

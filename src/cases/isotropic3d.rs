@@ -20,9 +20,10 @@
 //! `energy_ratio_station2` and `energy_ratio_station3` are E_k at the stations over the
 //! measured energy of the shells the initial field fills, 1 ≤ m ≤ nx/2 − 1 or `--shells`
 //! (the ratio is 1 at t = 0). At t = 0 and at the stations the case also takes
-//! the spectrum of the MLS interpolation of v onto the lattice's grid, for the figure; it is
-//! not used for the ratios, because the interpolation itself damps the shells near the
-//! kernel's wavenumber (to 36 % of the energy of shells 1–5 at 16³).
+//! the spectrum of the MLS interpolation of v onto the lattice's grid, for the figure and for
+//! `resolved_energy_ratio_station2/3` (the shells the kernel resolves, normalised by their
+//! t = 0 value); it is not used for `energy_ratio`, because the interpolation itself damps
+//! the shells near the kernel's wavenumber (to 36 % of the energy of shells 1–5 at 16³).
 
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
@@ -149,7 +150,7 @@ impl Isotropic3d {
         shells: Option<usize>,
         from: Option<PathBuf>,
     ) -> std::result::Result<Self, String> {
-        let nyquist = (nx / 2).saturating_sub(1).max(1);
+        let nyquist = lattice_shells(nx);
         if let Some(m) = shells.filter(|&m| m > nyquist) {
             return Err(format!(
                 "--shells {m}: the lattice of nx = {nx} carries shells up to {nyquist} (one below its Nyquist, nx/2)"
@@ -202,7 +203,7 @@ impl Isotropic3d {
 
     /// The largest shell of the initial field: `--shells`, or one below the lattice's Nyquist.
     pub fn largest_shell(&self) -> usize {
-        self.shells.unwrap_or((self.nx / 2).saturating_sub(1).max(1))
+        self.shells.unwrap_or(lattice_shells(self.nx))
     }
 
     /// The measured energy at station `station` (0, 1, 2) of the shells the lattice carries.
@@ -291,6 +292,11 @@ impl Isotropic3d {
     pub fn spectrum_of(&self, system: &System<3>) -> Result<Vec<f64>> {
         lattice_spectrum(system, self.nx, 2.0 * PI)
     }
+}
+
+/// The shells a lattice of `nx` per side carries whole: up to one below its Nyquist, nx/2.
+fn lattice_shells(nx: usize) -> usize {
+    (nx / 2).saturating_sub(1).max(1)
 }
 
 /// Comte-Bellot & Corrsin's E at shell m of the box (κ = m/ℓ), station 0, 1 or 2, in the

@@ -4,8 +4,8 @@
 //! 2003 for Comte-Bellot & Corrsin).
 //!
 //! On a cubic periodic grid: every component is transformed, each mode made solenoidal
-//! (û ← û − k (k·û)/|k|²), the energy of shell m (the modes with round(|k|/Δk) = m, as
-//! [`energy_spectrum`](super::energy_spectrum) bins them) summed, and every mode of shell m
+//! (û ← û − k (k·û)/|k|²), the energy of shell m (the modes with round(|k|/Δk) = m, from
+//! [`SpectrumAnalyser`]'s map) summed, and every mode of shell m
 //! multiplied by √(E_target(m) / E(m)) for 1 ≤ m ≤ `largest_shell`; the mean and the shells
 //! above are set to zero. The scale depends on |k| only and the projection is odd in k, so a
 //! real field stays real (the imaginary parts left are round-off, dropped).
@@ -16,7 +16,7 @@ use rustfft::num_complex::Complex;
 
 use super::fft::FftNd;
 use super::grid::{VectorField, bad};
-use super::spectrum::signed_index;
+use super::spectrum::{SpectrumAnalyser, signed_index};
 use crate::error::Result;
 use crate::types::Vector;
 
@@ -48,13 +48,14 @@ pub fn rescaled_to_spectrum<const D: usize>(
         ));
     }
     let nodes = grid.len();
-    // The integer wavenumber vector of every mode, and its shell.
+    // The integer wavenumber vector of every mode; its shell is the spectrum's.
     let wavenumber = |lin: usize| -> Vector<D> {
         let index = grid.multi(lin);
         Vector::from_fn(|a, _| signed_index(index[a], n) as f64)
     };
-    let shell = |k: &Vector<D>| k.norm().round() as usize;
-    let forward = FftNd::new(shape, FftDirection::Forward);
+    let analyser = SpectrumAnalyser::new(&grid)?;
+    let shell_of = analyser.mode_shells();
+    let forward = analyser.forward();
     let mut modes: Vec<Vec<Complex<f64>>> = (0..D)
         .map(|a| {
             let mut z: Vec<Complex<f64>> = field.components[a].iter().map(|&u| Complex::new(u, 0.0)).collect();
@@ -78,11 +79,11 @@ pub fn rescaled_to_spectrum<const D: usize>(
     let shells = largest_shell + 1;
     let partial: Vec<Vec<f64>> = by_mode
         .par_chunks(MODES_PER_TASK)
-        .enumerate()
-        .map(|(c, chunk)| {
+        .zip(shell_of.par_chunks(MODES_PER_TASK))
+        .map(|(chunk, chunk_shells)| {
             let mut e = vec![0.0; shells];
-            for (i, u) in chunk.iter().enumerate() {
-                let m = shell(&wavenumber(c * MODES_PER_TASK + i));
+            for (u, &m) in chunk.iter().zip(chunk_shells) {
+                let m = m as usize;
                 if m < shells {
                     e[m] += u.iter().map(Complex::norm_sqr).sum::<f64>();
                 }
@@ -108,8 +109,8 @@ pub fn rescaled_to_spectrum<const D: usize>(
         }
         scale[m] = if target > 0.0 { (target / energy[m]).sqrt() } else { 0.0 };
     }
-    by_mode.par_iter_mut().enumerate().for_each(|(lin, u)| {
-        let m = shell(&wavenumber(lin));
+    by_mode.par_iter_mut().zip(shell_of).for_each(|(u, &m)| {
+        let m = m as usize;
         let s = if m < shells { scale[m] } else { 0.0 };
         for c in u.iter_mut() {
             *c *= s;

@@ -114,6 +114,16 @@ impl<const D: usize> SpectrumAnalyser<D> {
         &self.grid
     }
 
+    /// The shell of every mode, in the grid's storage order (the FFT's output order).
+    pub(crate) fn mode_shells(&self) -> &[u32] {
+        &self.shell
+    }
+
+    /// The forward transform planned for the grid.
+    pub(crate) fn forward(&self) -> &FftNd<D> {
+        &self.fft
+    }
+
     /// The shell spectrum of a vector field on the planned grid (see the module docs for the
     /// normalisation: `Σ E = ½⟨|u|²⟩`).
     pub fn spectrum(&self, field: &VectorField<D>) -> Result<EnergySpectrum> {

@@ -79,7 +79,8 @@ impl<const D: usize> NeighbourSearch<D> {
     }
 
     /// The largest support radius of the last rebuild (`radius_scale` · max h), which the
-    /// cells are at least as wide as (in 2D; in 3D, two cells are); 0 before a rebuild.
+    /// cells are at least as wide as (or two of them, where 3D cells are half the support); 0
+    /// before a rebuild.
     pub fn support(&self) -> f64 {
         self.support
     }

@@ -217,14 +217,15 @@ impl<const D: usize> Grid<D> {
         if cells.is_nan() || cells <= 1.0 { 1 } else { cells.min(self.dims[a] as f64) as usize }
     }
 
-    /// True when a pair found through the stencil of `reach` cells around cell `k` may need
-    /// its periodic image: the stencil wraps around a periodic axis, or that axis has fewer
-    /// than 2 `reach` + 4 cells. Otherwise two particles in the box and in the stencil are
-    /// less than `reach` + 1 cells, less than half the period less a cell, apart on every
-    /// periodic axis: the separation is its own minimum image (bit for bit, since `min_image`
-    /// leaves components under half a period alone), and stays so for particles that moved by
-    /// up to half a cell since binning.
-    pub(crate) fn needs_images(&self, k: &[usize; D], reach: usize) -> bool {
+    /// True when a pair found through the stencil around cell `k` may need its periodic image:
+    /// the stencil ([`stencil_reach`](Self::stencil_reach) cells on each side) wraps around a
+    /// periodic axis, or that axis has fewer than 2 reach + 4 cells. Otherwise two particles in
+    /// the box and in the stencil are less than reach + 1 cells, less than half the period less
+    /// a cell, apart on every periodic axis: the separation is its own minimum image (bit for
+    /// bit, since `min_image` leaves components under half a period alone), and stays so for
+    /// particles that moved by up to half a cell since binning.
+    pub(crate) fn needs_images(&self, k: &[usize; D]) -> bool {
+        let reach = self.reach;
         (0..D)
             .any(|a| self.periodic[a] && (self.dims[a] < 2 * reach + 4 || k[a] < reach || k[a] + reach >= self.dims[a]))
     }

@@ -130,22 +130,11 @@ impl<const D: usize> NeighbourSearch<D> {
                 found.resize(found.len().max(row.len()), 0);
                 let (xi, si) = (xd[i], rs * hd[i]);
                 // Without branches on the outcome, as in a list build.
-                let mut n = 0;
-                if si >= src_support {
-                    let si2 = si * si;
-                    for &j in row {
-                        let r2 = domain.min_image(xi - xs[j as usize]).norm_squared();
-                        found[n] = j;
-                        n += usize::from(r2 < si2);
-                    }
+                let n = if si >= src_support {
+                    narrow_row(domain, xi, xs, row, &mut found, |_| si)
                 } else {
-                    for &j in row {
-                        let r2 = domain.min_image(xi - xs[j as usize]).norm_squared();
-                        let s = si.max(rs * hs[j as usize]);
-                        found[n] = j;
-                        n += usize::from(r2 < s * s);
-                    }
-                }
+                    narrow_row(domain, xi, xs, row, &mut found, |j| si.max(rs * hs[j]))
+                };
                 block.push_row(&found[..n]);
             }
         });
@@ -313,7 +302,7 @@ impl<const D: usize> RowBuilder<'_, D> {
                 if found.len() < candidates {
                     found.resize(candidates, 0);
                 }
-                images = !self.in_box || self.grid.needs_images(&k, self.grid.stencil_reach());
+                images = !self.in_box || self.grid.needs_images(&k);
                 cell_lo = self.grid.cell_lo(&k);
                 stencil_cell = cell;
             }
@@ -449,6 +438,28 @@ impl<const D: usize> RowBuilder<'_, D> {
         }
         n
     }
+}
+
+/// Writes the entries `j` of `row` with |x_i − x_j| (minimum image) < `support(j)` to the front
+/// of `found` and gives their number, in the order of `row`, without branches on the outcome.
+/// Generic in `support` so that a constant one is folded into the loop.
+#[inline(always)]
+fn narrow_row<const D: usize>(
+    domain: &Domain<D>,
+    xi: Vector<D>,
+    xs: &[Vector<D>],
+    row: &[u32],
+    found: &mut [u32],
+    support: impl Fn(usize) -> f64,
+) -> usize {
+    let mut n = 0;
+    for &j in row {
+        let r2 = domain.min_image(xi - xs[j as usize]).norm_squared();
+        let s = support(j as usize);
+        found[n] = j;
+        n += usize::from(r2 < s * s);
+    }
+    n
 }
 
 /// True when stencil cells beyond the support are skipped: in 3D, where with cells half the

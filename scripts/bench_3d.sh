@@ -6,6 +6,7 @@
 # 4/3·π·3³ ≈ 113.1 in 3D; the lists, with the skin, hold (1.2)^D as many).
 #
 # Usage: bash scripts/bench_3d.sh [NX3] [STEPS]     (default 32 30: 32³ against 181²)
+# Options for both runs in SPH_FLAGS (SPH_FLAGS=--scalar: every pair loop one neighbour at a time).
 set -euo pipefail
 NX3=${1:-32}; STEPS=${2:-30}
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -14,9 +15,9 @@ sph="$here/target/release/sph"
 NX2=$(python3 -c "print(round($NX3 ** 1.5))")
 out=$(mktemp -d); trap 'rm -rf "$out"' EXIT
 for threads in 1 2; do
-  "$sph" run tgv2d --nx "$NX2" --max-steps "$STEPS" --outputs 1 --threads "$threads" --quiet > "$out/2d-$threads.json"
+  "$sph" run tgv2d --nx "$NX2" --max-steps "$STEPS" --outputs 1 --threads "$threads" --quiet ${SPH_FLAGS:-} > "$out/2d-$threads.json"
   "$sph" run tgv3d --nx "$NX3" --max-steps "$STEPS" --outputs 1 --rows-per-output 1 --threads "$threads" --quiet \
-    > "$out/3d-$threads.json"
+    ${SPH_FLAGS:-} > "$out/3d-$threads.json"
 done
 python3 - "$out" <<'PY'
 import json, sys

@@ -359,4 +359,8 @@ pub struct RunArgs {
     /// support and are kept until a particle has moved half of it (0: rebuilt every step).
     #[arg(long, default_value_t = 0.2, allow_negative_numbers = true)]
     pub skin: f64,
+    /// Run every pair loop one neighbour at a time, as the equations are written, instead of
+    /// four at once where they allow it (the results differ by round-off: for comparison).
+    #[arg(long)]
+    pub scalar: bool,
 }

@@ -12,7 +12,7 @@
 //! | [`les`] | δ-LES-SPH: the closure ν_T and ν_δ, the shifting velocity, continuity and momentum with its ALE terms, the turbulent density diffusion and viscosity |
 //! | [`isph`] | the projection of incompressible SPH: the predictor's reset, the velocity divergence, the velocity correction and the shift that carries the velocity |
 //! | [`gradient`] | Bonet–Lok correction matrix and corrected kernel gradient, velocity and density gradients |
-//! | [`pair_terms`] | the pair factors several of them share: the volume factor, the harmonic mean, Morris' factor |
+//! | [`sph_runtime::terms`] (in the runtime) | the pair factors several of them share: the volume factor, the harmonic mean, Morris' factor |
 //! | [`walls`] | Adami's wall pressure, ghost velocity and kernel weight, the inverse state equations, the viscosities against a no-slip wall |
 //! | [`regularised`] | SPH-ε's smoothed velocity, SPH-α's implicit smoothing, their smoothing stress and continuity at v̂ |
 //! | [`vortex`] | the vorticity the viscosity took, for Liu et al.'s vorticity correction |
@@ -41,7 +41,6 @@ pub mod edac;
 pub mod gradient;
 pub mod isph;
 pub mod les;
-pub mod pair_terms;
 pub mod rans;
 pub mod regularised;
 pub mod turbulence;
@@ -51,3 +50,6 @@ pub mod walls;
 
 #[cfg(test)]
 mod testing;
+
+#[cfg(test)]
+mod lanes_check;

@@ -176,6 +176,7 @@ impl<const D: usize> Stage<D> for CurlOfStreamFunction<D> {
             pair: PairNeeds::NONE,
             rewrites: PairNeeds::NONE,
             phases: Phases::REDUCE,
+            scalar_because: None,
         }]
     }
 

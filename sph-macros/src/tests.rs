@@ -83,3 +83,92 @@ fn time_step_limit_with_reduce() {
 fn fused_group_of_three() {
     insta::assert_snapshot!(pretty(crate::emit::lists::tuple(3)));
 }
+
+#[test]
+fn conditional_sum_pair() {
+    insta::assert_snapshot!(expand(quote! {
+        impl AveragePressure {
+            fn interact(&self, d_pavg: &mut f64, d_nnbr: &mut f64, s_p: f64, wij: f64) {
+                if wij > 0.0 {
+                    *d_pavg += s_p;
+                    *d_nnbr += 1.0;
+                }
+            }
+        }
+    }));
+}
+
+#[test]
+fn each_construct_that_keeps_a_body_scalar_is_named() {
+    let probe = |body: proc_macro2::TokenStream| {
+        let expanded = expand(quote! {
+            impl Probe {
+                fn interact(&self, d_acc: &mut Vector<D>, d_p: f64, s_p: f64, dwij: Vector<D>, rij: f64) {
+                    #body
+                }
+            }
+        });
+        let start = expanded.find("const SCALAR_BECAUSE").expect("emitted");
+        let item = &expanded[start..start + expanded[start..].find("type Initialize").expect("the next item")];
+        item.split('"').nth(1).map_or("lanes".to_string(), str::to_string)
+    };
+    let cases = [
+        (quote!(*d_acc += dwij * (s_p - d_p);), "lanes"),
+        (quote!(let f = |a: f64| a * self.k; *d_acc -= dwij * f(s_p);), "lanes"),
+        (
+            quote!(if rij > 0.0 && s_p < 1.0 {
+                let q = s_p / rij;
+                *d_acc += dwij * q;
+            }),
+            "lanes",
+        ),
+        (quote!(*d_acc += dwij * volume_factor(d_p, s_p, d_p).max(0.0);), "lanes"),
+        (
+            quote!(if rij > 0.0 {
+                *d_acc += dwij;
+            } else {
+                *d_acc -= dwij;
+            }),
+            "an `if` with an `else`",
+        ),
+        (quote!(*d_acc += dwij * (s_p as f64);), "a cast (`as`)"),
+        (quote!(*d_acc += dwij * my_helper(s_p);), "the call of `my_helper`"),
+        (quote!(*d_acc = dwij;), "a write at the destination other than `+=` or `-=`"),
+        (quote!(*d_acc += dwij * d_acc.norm();), "it reads `d_acc`, which it writes"),
+        (
+            quote!(for _ in 0..2 {
+                *d_acc += dwij;
+            }),
+            "the statement `for _ in 0 .. 2 { * d_acc += dwij ; }`",
+        ),
+        (quote!(*d_acc += dwij * s_p.sin();), "the method `sin`"),
+        (quote!(println!("{}", s_p);), "a macro"),
+        (
+            quote!(if s_p == 1.0 {
+                *d_acc += dwij;
+            }),
+            "the condition `s_p == 1.0`",
+        ),
+        (
+            quote!(if rij > 0.0 {
+                d_p.max(1.0);
+            }),
+            "an `if` whose body does more than `let`s and sums at the destination",
+        ),
+        (
+            quote!(if rij > 0.0 {
+                let f = |a: f64| a * 2.0;
+                *d_acc += dwij * f(s_p);
+            }),
+            "lanes",
+        ),
+        (quote!(let n: usize = 2; *d_acc += dwij * s_p.powi(2);), "a `let` of type `usize`"),
+        (
+            quote!(let f = |a| a * 2.0; *d_acc += dwij * f(s_p);),
+            "a closure whose arguments are not all `f64`, `Vector` or `Tensor`, or with a return type",
+        ),
+    ];
+    for (body, reason) in cases {
+        assert_eq!(probe(body.clone()), reason, "{body}");
+    }
+}

@@ -15,10 +15,12 @@ pub mod error;
 pub mod integrator;
 pub mod io;
 pub mod kernel;
+pub mod lanes;
 pub mod linear;
 pub mod nnps;
 pub mod particles;
 pub mod solver;
+pub mod terms;
 mod types;
 
 pub use error::{Result, SphError};

@@ -27,7 +27,7 @@ mod progress;
 mod summary;
 mod watch;
 
-pub use summary::{IterationCount, PartTime, Summary};
+pub use summary::{IterationCount, PartTime, ScalarGroup, Summary};
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -75,6 +75,8 @@ pub struct Settings {
     pub quiet: bool,
     /// The neighbour skin, as a fraction of h.
     pub skin: f64,
+    /// Every pair loop one neighbour at a time (`System::set_lanes(false)`).
+    pub scalar: bool,
     /// The condition at the case's walls.
     pub wall: WallCondition,
     /// How an incompressible scheme (ISPH) solves for the pressure.
@@ -114,6 +116,7 @@ impl Settings {
             dt: None,
             quiet: true,
             skin: 0.2,
+            scalar: false,
             wall: WallCondition::default(),
             projection: Projection::default(),
             background_pressure: None,
@@ -293,6 +296,7 @@ fn run_in<const D: usize, C: Case<D> + ?Sized>(
     memory.check(memory::available(), &format!("`{}` with {}", case.name(), scheme.name))?;
     let mut system = System::new(particles, domain, settings.kernel.radius_scale()).map_err(err)?;
     system.set_neighbour_skin(settings.skin * fluid.h).map_err(err)?;
+    system.set_lanes(!settings.scalar);
     let scheme_name = scheme.name.clone();
     let mut solver = if settings.restart.is_some() {
         Solver::resume(system, scheme, start.t, start.count)
@@ -407,6 +411,12 @@ fn run_in<const D: usize, C: Case<D> + ?Sized>(
         .chain(&scheme.post_step)
         .filter_map(|stage| Some(IterationCount::of(stage.name(), stage.iterations()?)))
         .collect();
+    let scalar_groups: Vec<ScalarGroup> = scheme
+        .stages
+        .iter()
+        .chain(&scheme.post_step)
+        .filter_map(|stage| Some(ScalarGroup { group: stage.name().into(), because: stage.scalar_because()? }))
+        .collect();
     for warning in iterations.iter().filter_map(IterationCount::warning) {
         eprintln!("warning: {warning}");
         warnings.push(warning);
@@ -446,6 +456,7 @@ fn run_in<const D: usize, C: Case<D> + ?Sized>(
             })
             .collect(),
         iterations,
+        scalar_groups,
     };
     if let Some(dir) = output.dir() {
         fs::write(dir.join("summary.json"), summary.to_json() + "\n")

@@ -59,6 +59,18 @@ pub struct Summary {
     /// The sweeps of every iterated group (SPH-α's implicit smoothing, say) in this run;
     /// written only when the scheme has one.
     pub iterations: Vec<IterationCount>,
+    /// The groups whose pair loops run one neighbour at a time, with the equations that keep
+    /// them so (see `sph_runtime::lanes`); written only when there are some.
+    pub scalar_groups: Vec<ScalarGroup>,
+}
+
+/// A group whose pair loop has no lane form.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct ScalarGroup {
+    /// The group.
+    pub group: String,
+    /// Its equations without a lane twin, and the construct of each that keeps it scalar.
+    pub because: String,
 }
 
 /// How an iterated group's solves went over a run.
@@ -190,6 +202,9 @@ impl serde::Serialize for Summary {
         map.serialize_entry("seconds_by_part", &self.seconds_by_part)?;
         if !self.iterations.is_empty() {
             map.serialize_entry("iterations", &self.iterations)?;
+        }
+        if !self.scalar_groups.is_empty() {
+            map.serialize_entry("scalar_groups", &self.scalar_groups)?;
         }
         map.end()
     }

@@ -176,6 +176,7 @@ fn launch_of(args: &RunArgs) -> Result<Launch, String> {
     settings.dt = args.dt;
     settings.quiet = args.quiet;
     settings.skin = args.skin;
+    settings.scalar = args.scalar;
     settings.wall = wall;
     settings.projection = projection;
     settings.background_pressure = args.background_pressure;

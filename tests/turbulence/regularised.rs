@@ -29,7 +29,9 @@ pub(crate) fn final_fluid(line: &str, dir: &Path) -> ParticleSet<2> {
 #[test]
 fn with_zero_epsilon_the_models_are_their_scheme_bit_for_bit() {
     for (scheme, model) in [("wcsph", "sph-eps"), ("delta-plus", "sph-eps"), ("wcsph", "sph-alpha")] {
-        let line = format!("sph run tgv2d --scheme {scheme} --nx 16 --re 100 --max-steps 20 --outputs 1");
+        // One neighbour at a time: the model's groups have scalar bodies (a `match`), so with
+        // lanes their sums would come in another order than the plain scheme's.
+        let line = format!("sph run tgv2d --scheme {scheme} --nx 16 --re 100 --max-steps 20 --outputs 1 --scalar");
         let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
         let plain = final_fluid(&line, a.path());
         let smoothed = final_fluid(&format!("{line} --turbulence {model} --epsilon 0"), b.path());

@@ -1,6 +1,6 @@
 use sph_runtime::prelude::*;
 
-use crate::pair_terms::{harmonic_mean, morris_factor, volume_factor};
+use sph_runtime::terms::{harmonic_mean, morris_factor, volume_factor};
 
 /// The EDAC pressure evolution, survey eq. (2.94) (Ramachandran & Puri 2019,
 /// doi:10.1016/j.compfluid.2018.11.023, after Clausen 2013): pressure is advanced by

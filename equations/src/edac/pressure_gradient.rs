@@ -1,6 +1,6 @@
 use sph_runtime::prelude::*;
 
-use crate::pair_terms::{density_weighted_mean, volume_factor};
+use sph_runtime::terms::{density_weighted_mean, volume_factor};
 
 /// The EDAC momentum pressure gradient with the transport velocity (Ramachandran & Puri
 /// 2019, doi:10.1016/j.compfluid.2018.11.023; PySPH's `edac.MomentumEquationPressureGradient`):

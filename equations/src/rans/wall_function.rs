@@ -1,6 +1,6 @@
 use sph_runtime::prelude::*;
 
-use crate::pair_terms::morris_factor;
+use sph_runtime::terms::morris_factor;
 
 /// The log law of the wall and the standard wall functions of the k-ε model (Launder &
 /// Spalding 1974), as SPHinXsys applies them to the first fluid layer next to a particle wall

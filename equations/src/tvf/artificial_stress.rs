@@ -1,6 +1,6 @@
 use sph_runtime::prelude::*;
 
-use crate::pair_terms::volume_factor;
+use sph_runtime::terms::volume_factor;
 
 /// The artificial stress of the transport-velocity formulation (Adami, Hu & Adams 2013,
 /// doi:10.1016/j.jcp.2013.01.043, eq. 8; survey §2.1.3; PySPH's

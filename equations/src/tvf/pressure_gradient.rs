@@ -1,6 +1,6 @@
 use sph_runtime::prelude::*;
 
-use crate::pair_terms::{density_weighted_mean, volume_factor};
+use sph_runtime::terms::{density_weighted_mean, volume_factor};
 
 /// The transport-velocity pressure gradient, survey eq. (2.18) (Adami, Hu & Adams 2013,
 /// doi:10.1016/j.jcp.2013.01.043, eqs. 7, 8 and 13 as PySPH's

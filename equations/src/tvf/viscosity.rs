@@ -1,6 +1,6 @@
 use sph_runtime::prelude::*;
 
-use crate::pair_terms::{harmonic_mean, morris_factor, volume_factor};
+use sph_runtime::terms::{harmonic_mean, morris_factor, volume_factor};
 
 /// The viscous term of the transport-velocity formulation, survey eq. (2.18) (Adami, Hu &
 /// Adams 2013, doi:10.1016/j.jcp.2013.01.043, eq. 8, after Morris, Fox & Zhu 1997,

@@ -1,6 +1,6 @@
 use sph_runtime::prelude::*;
 
-use crate::pair_terms::morris_factor;
+use sph_runtime::terms::morris_factor;
 
 /// The vorticity the viscosity took in the last step, scaled to be put back: Liu et al.'s
 /// viscosity-based vorticity correction (IEEE VR 2019), survey eqs. (2.121-2.124) with the

@@ -1,6 +1,6 @@
 use sph_runtime::prelude::*;
 
-use crate::pair_terms::{harmonic_mean, morris_factor, volume_factor};
+use sph_runtime::terms::{harmonic_mean, morris_factor, volume_factor};
 
 /// Morris' viscosity against a no-slip wall (Morris, Fox & Zhu 1997,
 /// doi:10.1006/jcph.1997.5776, survey eq. 2.52, with the wall's ghost velocity of Adami, Hu &

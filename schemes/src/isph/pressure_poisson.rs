@@ -335,6 +335,7 @@ impl<const D: usize, K: Kernel<D>> Stage<D> for PressurePoisson<K> {
             pair: PairNeeds::NONE,
             rewrites: PairNeeds::NONE,
             phases: Phases::REDUCE,
+            scalar_because: None,
         };
         let mut equations = vec![info("PressurePoisson", access)];
         if self.relaxation() > 0.0 {

@@ -6,7 +6,7 @@
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
-use super::{dsl, kind_marker, value_type};
+use super::{accumulator_field, dsl, kind_marker, lanes, value_type};
 use crate::model::{Arg, ArgRole, Dimension, Equation, Passing, Phase, Side};
 use crate::parse;
 use crate::vocabulary::{PAIR_QUANTITIES, PhaseKind, ValueKind};
@@ -21,14 +21,30 @@ pub fn expand(eq: &Equation) -> TokenStream {
     }
 }
 
-/// The impl block as written, with `const D` and `#[inline(always)]` on each phase method.
+/// The pair phase's lane twin (see [`lanes`]), or why it has none.
+fn lane_twin(eq: &Equation) -> Option<Result<syn::ImplItemFn, String>> {
+    let phase = find(eq, PhaseKind::Interact)?;
+    let method = lanes::method(eq, phase)?;
+    Some(match lanes::scalar_because(phase, method) {
+        None => Ok(lanes::twin(method, phase)),
+        Some(reason) => Err(reason),
+    })
+}
+
+/// The impl block as written, with the pair phase's lane twin, `const D` and
+/// `#[inline(always)]` on each phase method.
 fn inherent_impl(eq: &Equation) -> syn::ItemImpl {
     let mut item = eq.item.clone();
+    if let Some(Ok(twin)) = lane_twin(eq) {
+        item.items.push(syn::ImplItem::Fn(twin));
+    }
+    let twin_of_interact = find(eq, PhaseKind::Interact).map(|p| lanes::twin_ident(&p.ident));
     for impl_item in &mut item.items {
         let syn::ImplItem::Fn(method) = impl_item else {
             continue;
         };
-        if !eq.phases.iter().any(|p| p.ident == method.sig.ident) {
+        let twin = twin_of_interact.as_ref() == Some(&method.sig.ident);
+        if !twin && !eq.phases.iter().any(|p| p.ident == method.sig.ident) {
             continue;
         }
         if !eq.has_dimension {
@@ -102,6 +118,17 @@ fn trait_impl(eq: &Equation) -> TokenStream {
     let pair_phase = pair_phase(eq);
     let (pair_dst_ty, pair_src_ty, pair_values_ty) = (&pair_phase.dst_ty, &pair_phase.src_ty, &pair_phase.values_ty);
     let (pair_dst_bind, pair_src_bind, pair_run) = (&pair_phase.dst_bind, &pair_phase.src_bind, &pair_phase.run);
+    let (scalar_because, lane_run) = match (lane_twin(eq), find(eq, PhaseKind::Interact)) {
+        (Some(Ok(twin)), Some(phase)) => {
+            let ident = &twin.sig.ident;
+            let run = lanes::entry_points(phase, |args| {
+                if eq.has_dimension { quote!(self.#ident(#(#args),*)) } else { quote!(self.#ident::<D>(#(#args),*)) }
+            });
+            (quote!(::core::option::Option::None), run)
+        }
+        (Some(Err(reason)), _) => (quote!(::core::option::Option::Some(#reason)), quote!()),
+        _ => (quote!(::core::option::Option::None), quote!()),
+    };
     let reduce = whole_array(eq, PhaseKind::Reduce);
     let converged = whole_array(eq, PhaseKind::Converged);
 
@@ -112,6 +139,7 @@ fn trait_impl(eq: &Equation) -> TokenStream {
             const PAIR: #dsl::PairNeeds = #dsl::PairNeeds::NONE #(.with(#dsl::PairNeeds::#pair))*;
             const REWRITES: #dsl::PairNeeds = #dsl::PairNeeds::NONE #(.with(#dsl::PairNeeds::#rewrites))*;
             const PHASES: #dsl::Phases = #dsl::Phases::NONE #(.with(#dsl::Phases::#phases))*;
+            const SCALAR_BECAUSE: ::core::option::Option<&'static str> = #scalar_because;
             type Initialize = #init_ty;
             type PairDst = #pair_dst_ty;
             type PairSrc = #pair_src_ty;
@@ -136,6 +164,7 @@ fn trait_impl(eq: &Equation) -> TokenStream {
             }
             #init_run
             #pair_run
+            #lane_run
             #post_run
             #reduce
             #converged
@@ -277,11 +306,7 @@ fn pair_phase(eq: &Equation) -> EmittedPair {
         .filter(|(_, (a, _, _))| a.passing == Passing::Mut)
         .map(|(k, (_, _, kind))| (k, *kind))
         .collect();
-    let field = |kind: ValueKind| match kind {
-        ValueKind::Scalar => format_ident!("scalars"),
-        ValueKind::Vector => format_ident!("vectors"),
-        ValueKind::Tensor => format_ident!("tensors"),
-    };
+    let field = |kind: ValueKind| accumulator_field(Some(kind));
     let accumulator_loads = written.iter().enumerate().map(|(w, &(k, kind))| {
         let (k, field) = (syn::Index::from(k), field(kind));
         quote!(acc.#field[slots[#w]] = dst.#k.get(d_idx);)

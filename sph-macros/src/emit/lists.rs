@@ -50,6 +50,7 @@ pub fn tuple(n: usize) -> TokenStream {
             const LEN: usize = #n;
             const PAIR: #dsl::PairNeeds = #dsl::PairNeeds::NONE #(.with(<#types as #dsl::Equation<D>>::PAIR))*;
             const PHASES: #dsl::Phases = #dsl::Phases::NONE #(.with(<#types as #dsl::Equation<D>>::PHASES))*;
+            const VECTORISED: bool = true #(&& <#types as #dsl::Equation<D>>::SCALAR_BECAUSE.is_none())*;
             type Initialize = #init_ty;
             type PairDst = #pair_dst_ty;
             type PairSrc = #pair_src_ty;
@@ -100,6 +101,29 @@ pub fn tuple(n: usize) -> TokenStream {
                 dt: f64,
             ) {
                 unsafe { #(self.#index.run_pair(&#slots, acc, &values.#index, &src.#index, d_idx, s_idx, pair, t, dt);)* }
+            }
+            #[inline(always)]
+            unsafe fn interact_lanes(
+                &self,
+                acc: &mut #dsl::LaneAccumulators<D>,
+                values: &Self::PairValues,
+                src: &Self::PairSrc,
+                d_idx: usize,
+                s_idx: &[usize; ::sph_runtime::lanes::LANES],
+                pair: &#dsl::LanePair<D>,
+                t: f64,
+                dt: f64,
+            ) {
+                unsafe { #(self.#index.run_pair_lanes(&#slots, acc, &values.#index, &src.#index, d_idx, s_idx, pair, t, dt);)* }
+            }
+            #[inline(always)]
+            unsafe fn store_lane_accumulators(
+                dst: &Self::PairDst,
+                d_idx: usize,
+                acc: &#dsl::Accumulators<D>,
+                lanes: &#dsl::LaneAccumulators<D>,
+            ) {
+                unsafe { #(<#types as #dsl::Equation<D>>::store_lane_accumulators(&dst.#index, d_idx, &#slots, acc, lanes);)* }
             }
             #[inline(always)]
             unsafe fn post_loop(&self, dst: &Self::PostLoop, d_idx: usize, t: f64, dt: f64) {

@@ -1,6 +1,7 @@
 //! The emitters: the code generated for one equation, and the fused tuples of equations.
 
 pub mod equation;
+mod lanes;
 pub mod lists;
 
 use proc_macro2::TokenStream;
@@ -26,4 +27,16 @@ pub fn value_type(kind: ValueKind) -> TokenStream {
 pub fn kind_marker(kind: ValueKind) -> TokenStream {
     let marker = quote::format_ident!("{}", kind.runtime_names().1);
     quote!(::sph_runtime::particles::#marker)
+}
+
+/// The field of the runtime's `Accumulators` (and `LaneAccumulators`) that holds a kind.
+pub fn accumulator_field(kind: Option<ValueKind>) -> proc_macro2::Ident {
+    quote::format_ident!(
+        "{}",
+        match kind.unwrap_or(ValueKind::Scalar) {
+            ValueKind::Scalar => "scalars",
+            ValueKind::Vector => "vectors",
+            ValueKind::Tensor => "tensors",
+        }
+    )
 }

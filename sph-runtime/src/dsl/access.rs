@@ -133,11 +133,22 @@ pub struct EquationInfo {
     pub rewrites: PairNeeds,
     /// Phases defined.
     pub phases: Phases,
+    /// Why its pair phase has no lane twin, or `None` (see [`Equation::SCALAR_BECAUSE`]).
+    ///
+    /// [`Equation::SCALAR_BECAUSE`]: super::Equation::SCALAR_BECAUSE
+    pub scalar_because: Option<&'static str>,
 }
 
 impl EquationInfo {
     /// The description of an equation type.
     pub fn of<const D: usize, E: super::Equation<D>>() -> Self {
-        EquationInfo { name: E::NAME, access: E::ACCESS, pair: E::PAIR, rewrites: E::REWRITES, phases: E::PHASES }
+        EquationInfo {
+            name: E::NAME,
+            access: E::ACCESS,
+            pair: E::PAIR,
+            rewrites: E::REWRITES,
+            phases: E::PHASES,
+            scalar_because: E::SCALAR_BECAUSE,
+        }
     }
 }

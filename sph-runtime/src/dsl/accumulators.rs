@@ -20,6 +20,7 @@
 //! value is held here.
 
 use super::access::{Access, Phase, Side};
+use crate::lanes::{LaneTensor, LaneVector, Lanes};
 use crate::particles::PropertyKind;
 use crate::types::{Tensor, Vector};
 
@@ -45,6 +46,29 @@ impl<const D: usize> Default for Accumulators<D> {
             scalars: [0.0; MAX_WRITTEN],
             vectors: [Vector::zeros(); MAX_WRITTEN],
             tensors: [Tensor::zeros(); MAX_WRITTEN],
+        }
+    }
+}
+
+/// The lane form of [`Accumulators`]: what the lane bodies add at the destination, one sum
+/// per lane, added over the lanes to the [`Accumulators`]' value when it is stored.
+#[derive(Debug, Clone, Copy)]
+pub struct LaneAccumulators<const D: usize> {
+    /// Scalar slots.
+    pub scalars: [Lanes; MAX_WRITTEN],
+    /// Vector slots.
+    pub vectors: [LaneVector<D>; MAX_WRITTEN],
+    /// Tensor slots.
+    pub tensors: [LaneTensor<D>; MAX_WRITTEN],
+}
+
+impl<const D: usize> Default for LaneAccumulators<D> {
+    #[inline(always)]
+    fn default() -> Self {
+        LaneAccumulators {
+            scalars: [Lanes::splat(0.0); MAX_WRITTEN],
+            vectors: [LaneVector::zeros(); MAX_WRITTEN],
+            tensors: [LaneTensor::zeros(); MAX_WRITTEN],
         }
     }
 }

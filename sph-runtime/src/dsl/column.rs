@@ -27,6 +27,17 @@ unsafe impl<T: Send> Send for Col<T> {}
 // SAFETY: as above.
 unsafe impl<T: Sync> Sync for Col<T> {}
 
+impl<T: crate::lanes::LaneValue> Col<T> {
+    /// The values at `indices`, one per lane.
+    ///
+    /// # Safety
+    /// Every index is in range of the set the column was bound on.
+    #[inline(always)]
+    pub unsafe fn gather(self, indices: &[usize; crate::lanes::LANES]) -> T::Lanes {
+        unsafe { T::gather(self.ptr, indices) }
+    }
+}
+
 impl<T: Copy> Col<T> {
     /// The value at `i`.
     ///

@@ -1,9 +1,10 @@
 //! The trait that `#[equation]` implements, and the tuple trait that fuses equations.
 
 use super::access::{Access, EquationInfo, PairNeeds, Phases};
-use super::accumulators::Accumulators;
-use super::pair::Pair;
+use super::accumulators::{Accumulators, LaneAccumulators};
+use super::pair::{LanePair, Pair};
 use crate::error::Result;
+use crate::lanes::LANES;
 use crate::particles::ParticleSet;
 
 /// One SPH equation, as `#[equation]` generates it from an impl block of phase methods.
@@ -22,6 +23,10 @@ pub trait Equation<const D: usize>: Send + Sync {
     const REWRITES: PairNeeds;
     /// The phases it defines.
     const PHASES: Phases;
+    /// Why the pair phase has no lane twin ([`run_pair_lanes`](Self::run_pair_lanes)), or
+    /// `None` when it has one (or there is no pair phase): `#[equation]` says which construct
+    /// of the body kept it scalar.
+    const SCALAR_BECAUSE: Option<&'static str> = Some("the equation is implemented by hand, without a lane twin");
     /// Columns of `initialize`.
     type Initialize: Send + Sync;
     /// Destination columns of the pair phase.
@@ -100,6 +105,45 @@ pub trait Equation<const D: usize>: Send + Sync {
         let _ = (slots, acc, values, src, d_idx, s_idx, pair, t, dt);
     }
 
+    /// The pair phase for [`LANES`] sources `s_idx` of destination `d_idx` at once, adding
+    /// into the lane accumulators (only when [`SCALAR_BECAUSE`](Self::SCALAR_BECAUSE) is
+    /// `None`).
+    ///
+    /// # Safety
+    /// As [`Equation::run_pair`], for every index of `s_idx`.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn run_pair_lanes(
+        &self,
+        slots: &[usize],
+        acc: &mut LaneAccumulators<D>,
+        values: &Self::PairValues,
+        src: &Self::PairSrc,
+        d_idx: usize,
+        s_idx: &[usize; LANES],
+        pair: &LanePair<D>,
+        t: f64,
+        dt: f64,
+    ) {
+        let _ = (slots, acc, values, src, d_idx, s_idx, pair, t, dt);
+    }
+
+    /// [`store_accumulators`](Self::store_accumulators) of `acc` plus the sums over the lanes
+    /// of `lanes`.
+    ///
+    /// # Safety
+    /// As [`Equation::run_initialize`].
+    #[inline(always)]
+    unsafe fn store_lane_accumulators(
+        dst: &Self::PairDst,
+        d_idx: usize,
+        slots: &[usize],
+        acc: &Accumulators<D>,
+        lanes: &LaneAccumulators<D>,
+    ) {
+        let _ = (dst, d_idx, slots, acc, lanes);
+    }
+
     /// `post_loop` for destination `d_idx`.
     ///
     /// # Safety
@@ -132,6 +176,9 @@ pub trait EquationList<const D: usize>: Send + Sync {
     const PAIR: PairNeeds;
     /// Union of the phases the equations define.
     const PHASES: Phases;
+    /// True when every equation's pair phase has a lane twin: the group then evaluates
+    /// [`LANES`] neighbours at once.
+    const VECTORISED: bool;
     /// Columns of the `initialize` phases.
     type Initialize: Send + Sync;
     /// Destination columns of the pair phases.
@@ -197,6 +244,34 @@ pub trait EquationList<const D: usize>: Send + Sync {
         dt: f64,
     );
 
+    /// Every equation's [`Equation::run_pair_lanes`] in order, for [`LANES`] sources.
+    ///
+    /// # Safety
+    /// As [`Equation::run_pair`], for every index of `s_idx`.
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn interact_lanes(
+        &self,
+        acc: &mut LaneAccumulators<D>,
+        values: &Self::PairValues,
+        src: &Self::PairSrc,
+        d_idx: usize,
+        s_idx: &[usize; LANES],
+        pair: &LanePair<D>,
+        t: f64,
+        dt: f64,
+    );
+
+    /// Every equation's [`Equation::store_lane_accumulators`].
+    ///
+    /// # Safety
+    /// As [`Equation::run_initialize`].
+    unsafe fn store_lane_accumulators(
+        dst: &Self::PairDst,
+        d_idx: usize,
+        acc: &Accumulators<D>,
+        lanes: &LaneAccumulators<D>,
+    );
+
     /// Every `post_loop`, in order, for one destination.
     ///
     /// # Safety
@@ -224,6 +299,7 @@ impl<const D: usize> Equation<D> for Nothing {
     const PAIR: PairNeeds = PairNeeds::NONE;
     const REWRITES: PairNeeds = PairNeeds::NONE;
     const PHASES: Phases = Phases::NONE;
+    const SCALAR_BECAUSE: Option<&'static str> = None;
     type Initialize = ();
     type PairDst = ();
     type PairSrc = ();

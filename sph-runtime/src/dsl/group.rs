@@ -6,16 +6,17 @@ use std::sync::Arc;
 use rayon::prelude::*;
 
 use super::access::{EquationInfo, PairNeeds, Phases};
-use super::accumulators::Accumulators;
+use super::accumulators::{Accumulators, LaneAccumulators};
 use super::column::{Col, bind};
 use super::conflicts;
 use super::equation::EquationList;
-use super::pair::Pair;
+use super::pair::{LanePair, Pair};
 use super::sources::{Block, SourceBlock};
 use super::stage::{Iterations, Stage};
 use super::system::System;
 use crate::error::{Result, SphError};
 use crate::kernel::Kernel;
+use crate::lanes::{LANES, LaneVector, Lanes};
 use crate::particles::{ParticleSet, ScalarKind, Tag, VectorKind, names};
 use crate::types::Vector;
 
@@ -36,11 +37,14 @@ pub struct GroupOptions {
     pub iterate: Option<(usize, usize)>,
     /// Run the group only when this holds.
     pub condition: Option<Condition>,
+    /// Evaluate several neighbours at once when every pair body has a lane twin (default
+    /// true); false runs the scalar bodies, for comparison.
+    pub lanes: bool,
 }
 
 impl Default for GroupOptions {
     fn default() -> Self {
-        GroupOptions { real: true, update_nnps: false, iterate: None, condition: None }
+        GroupOptions { real: true, update_nnps: false, iterate: None, condition: None, lanes: true }
     }
 }
 
@@ -121,6 +125,18 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> 
         self
     }
 
+    /// Evaluate several neighbours at once where the equations allow it (default true).
+    pub fn lanes(mut self, lanes: bool) -> Self {
+        self.options.lanes = lanes;
+        self
+    }
+
+    /// True when the group's own pairs run [`LANES`] neighbours at once: every equation's
+    /// pair body has a lane twin (see [`EquationInfo::scalar_because`]) and lanes are on.
+    pub fn vectorised(&self) -> bool {
+        E::VECTORISED && self.options.lanes
+    }
+
     /// Run only when `condition(t, dt)` holds.
     pub fn condition(mut self, condition: impl Fn(f64, f64) -> bool + Send + Sync + 'static) -> Self {
         self.options.condition = Some(Arc::new(condition));
@@ -190,6 +206,7 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> 
     /// source sets.
     fn interact(&mut self, system: &mut System<D>, dst: usize, sources: &[usize], t: f64, dt: f64) -> Result<()> {
         let block_sources = self.blocks.iter().map(|b| set_indices(system, b.sources())).collect::<Result<Vec<_>>>()?;
+        let vectorised = self.vectorised() && system.lanes();
         system.ensure_neighbours(dst, &set_indices(system, &self.all_sources)?)?;
         let (particles, lists, domain) = system.split();
         let sets = particles.sets_mut();
@@ -231,14 +248,34 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Group<D, K, E> 
                 let here = dst_geometry.at::<E>(i);
                 let mut acc = Accumulators::default();
                 E::load_accumulators(&dst_cols, i, &mut acc);
+                // With lane twins, LANES neighbours at a time into lane sums, the last
+                // `len % LANES` one by one into `acc`; the lane sums are added at the store.
+                let mut lanes = LaneAccumulators::default();
                 for (cols, geometry, list) in &src {
-                    for &j in list.neighbours(i) {
+                    let (chunks, rest) = if vectorised {
+                        list.neighbours(i).as_chunks::<LANES>()
+                    } else {
+                        (&[][..], list.neighbours(i))
+                    };
+                    for chunk in chunks {
+                        let mut j = [0; LANES];
+                        for (j, &c) in j.iter_mut().zip(chunk) {
+                            *j = c as usize;
+                        }
+                        let pair = pair_quantities_lanes::<D, K, E>(&kernel, domain, &here, geometry, &j);
+                        equations.interact_lanes(&mut lanes, &values, cols, i, &j, &pair, t, dt);
+                    }
+                    for &j in rest {
                         let j = j as usize;
                         let mut pair = pair_quantities::<D, K, E>(&kernel, domain, &here, geometry, j);
                         equations.interact(&mut acc, &values, cols, i, j, &mut pair, t, dt);
                     }
                 }
-                E::store_accumulators(&dst_cols, i, &acc);
+                if vectorised {
+                    E::store_lane_accumulators(&dst_cols, i, &acc, &lanes);
+                } else {
+                    E::store_accumulators(&dst_cols, i, &acc);
+                }
                 for block in &blocks {
                     block.run(i, t, dt);
                 }
@@ -387,6 +424,57 @@ pub(super) unsafe fn pair_quantities<const D: usize, K: Kernel<D>, E: EquationLi
     pair
 }
 
+/// [`pair_quantities`] for [`LANES`] sources `j` at once: lane by lane the same quantities.
+///
+/// # Safety
+/// Every index of `j` is in range of the source set `src` is bound on.
+#[inline(always)]
+pub(super) unsafe fn pair_quantities_lanes<const D: usize, K: Kernel<D>, E: EquationList<D>>(
+    kernel: &K,
+    domain: &crate::nnps::Domain<D>,
+    here: &Here<D>,
+    src: &Geometry<D>,
+    j: &[usize; LANES],
+) -> LanePair<D> {
+    let needs = E::PAIR;
+    let mut pair = LanePair::default();
+    unsafe {
+        if needs.intersects(POSITION_NEEDS) {
+            pair.xij = domain.min_image_lanes(LaneVector::splat(here.x) - src.x.unwrap_unchecked().gather(j));
+            pair.r2ij = pair.xij.norm_squared();
+        }
+        if needs.intersects(DISTANCE_NEEDS) {
+            pair.rij = pair.r2ij.sqrt();
+        }
+        if needs.intersects(SMOOTHING_NEEDS) {
+            pair.hij = (Lanes::splat(here.h) + src.h.unwrap_unchecked().gather(j)) * 0.5;
+        }
+        let inv_h = if !needs.intersects(KERNEL_NEEDS) {
+            Lanes::splat(0.0)
+        } else {
+            let same = pair.hij.eq_lanes(Lanes::splat(here.h));
+            if same.all() {
+                Lanes::splat(here.inv_h)
+            } else {
+                Lanes::select(same, Lanes::splat(here.inv_h), pair.hij.recip())
+            }
+        };
+        if needs.contains(PairNeeds::WIJ) {
+            pair.wij = kernel.value_lanes(pair.rij, pair.hij, inv_h);
+        }
+        if needs.contains(PairNeeds::DWIJ) {
+            pair.dwij = kernel.gradient_lanes(&pair.xij, pair.rij, pair.hij, inv_h);
+        }
+        if needs.contains(PairNeeds::VIJ) {
+            pair.vij = LaneVector::splat(here.v) - src.v.unwrap_unchecked().gather(j);
+        }
+        if needs.contains(PairNeeds::RHOIJ) {
+            pair.rhoij = (Lanes::splat(here.rho) + src.rho.unwrap_unchecked().gather(j)) * 0.5;
+        }
+    }
+    pair
+}
+
 /// `1.0 / h`, out of line: as a call, the division is done only on the branch that needs it.
 /// Inlined, the compiler computes it for every pair and selects (divisions do not trap), which
 /// puts a division on every pair's critical path even when h is uniform and the branch is
@@ -483,5 +571,17 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Stage<D> for Gr
 
     fn iterations(&self) -> Option<Iterations> {
         self.options.iterate.map(|_| self.iterations)
+    }
+
+    fn scalar_because(&self) -> Option<String> {
+        if !E::PHASES.contains(Phases::INTERACT) || self.vectorised() {
+            return None;
+        }
+        if !self.options.lanes {
+            return Some("lanes are off for this group".into());
+        }
+        let reasons: Vec<String> =
+            E::describe().iter().filter_map(|e| e.scalar_because.map(|why| format!("{}: {why}", e.name))).collect();
+        Some(reasons.join("; "))
     }
 }

@@ -23,11 +23,11 @@ mod stage;
 mod system;
 
 pub use access::{Access, EquationInfo, PairNeeds, Phase, Phases, Side};
-pub use accumulators::{Accumulators, MAX_WRITTEN, slots as accumulator_slots};
+pub use accumulators::{Accumulators, LaneAccumulators, MAX_WRITTEN, slots as accumulator_slots};
 pub use column::{Col, bind, bind_constant};
 pub use equation::{Equation, EquationList, Nothing};
 pub use group::{Group, GroupOptions};
-pub use pair::Pair;
+pub use pair::{LanePair, Pair};
 pub use stage::{Iterations, Stage};
 pub use system::{LISTED_POSITION, System};
 

@@ -23,6 +23,12 @@ pub trait Stage<const D: usize>: Send {
     fn iterations(&self) -> Option<Iterations> {
         None
     }
+    /// Why the group's pair loop runs one neighbour at a time (the equations without a lane
+    /// twin, each with the construct that kept it scalar), or `None` when it runs
+    /// [`LANES`](crate::lanes::LANES) at once or has no pair loop.
+    fn scalar_because(&self) -> Option<String> {
+        None
+    }
 }
 
 /// The sweeps of an iterated group (`.iterate(min, max)`) since it was built (a restarted run

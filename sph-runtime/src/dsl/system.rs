@@ -35,6 +35,10 @@ pub struct System<const D: usize> {
     binned_as_listed: bool,
     /// Rebuilds (binning and reordering) so far.
     rebuilds: u64,
+    /// Pair loops may run several neighbours at once (see [`Group::vectorised`]).
+    ///
+    /// [`Group::vectorised`]: super::Group::vectorised
+    lanes: bool,
 }
 
 impl<const D: usize> System<D> {
@@ -55,7 +59,20 @@ impl<const D: usize> System<D> {
             neighbour_time: Duration::ZERO,
             binned_as_listed: false,
             rebuilds: 0,
+            lanes: true,
         })
+    }
+
+    /// Lets the groups' pair loops run [`LANES`](crate::lanes::LANES) neighbours at once
+    /// where their equations allow it (true, the default), or keeps every loop one neighbour
+    /// at a time, as the equations are written (the results differ by round-off).
+    pub fn set_lanes(&mut self, lanes: bool) {
+        self.lanes = lanes;
+    }
+
+    /// Whether pair loops may run several neighbours at once ([`set_lanes`](Self::set_lanes)).
+    pub fn lanes(&self) -> bool {
+        self.lanes
     }
 
     /// Keeps neighbour lists over several moves (Verlet lists): they reach `skin` farther

@@ -367,6 +367,8 @@ impl DoubleGradient {
 fn a_rewritten_pair_quantity_reaches_only_the_equations_after_it() {
     let mut plain = system(8);
     let mut corrected = system(8);
+    // The rewrite keeps its group scalar: compare with the scalar loop, in the same order.
+    plain.set_lanes(false);
     for sys in [&mut plain, &mut corrected] {
         Group::new("density", "fluid", &["fluid"], TestKernel, (Density,)).boxed().run(sys, 0.0, 0.0).unwrap();
     }
@@ -605,6 +607,9 @@ fn two_sets(n: usize) -> System<2> {
 fn equations_added_for_some_sources_sum_as_one_list_of_all_pairs() {
     let mut one = two_sets(12);
     let mut blocks = two_sets(12);
+    // The blocks' pairs run one by one: compare the scalar loops, in the same order.
+    one.set_lanes(false);
+    blocks.set_lanes(false);
     Group::new("density", "fluid", &["fluid", "wall"], TestKernel, (Density,)).boxed().run(&mut one, 0.0, 0.0).unwrap();
     let group =
         Group::new("density", "fluid", &["fluid"], TestKernel, (Density,)).with_sources(&["wall"], (DensityPairs,));
@@ -625,6 +630,8 @@ fn equations_added_for_some_sources_run_their_pairs_only() {
     // its pairs over both, as one equation with both sources.
     let mut one = two_sets(12);
     let mut both = two_sets(12);
+    one.set_lanes(false);
+    both.set_lanes(false);
     Group::new("density", "fluid", &["fluid", "wall"], TestKernel, (Density,)).boxed().run(&mut one, 0.0, 0.0).unwrap();
     let group = Group::new("density", "fluid", &["fluid"], TestKernel, (Density,)).with_sources(&["wall"], (Density,));
     group.boxed().run(&mut both, 0.0, 0.0).unwrap();

@@ -1,6 +1,7 @@
 //! A kernel chosen at run time, as one type.
 
 use super::{Kernel, KernelKind};
+use crate::lanes::{LaneVector, Lanes};
 use crate::types::Vector;
 
 /// The kernel named by a [`KernelKind`], as a [`Kernel`]: every evaluation matches on the
@@ -57,6 +58,21 @@ impl<const D: usize> Kernel<D> for AnyKernel {
     #[inline(always)]
     fn dwdr_inv_h(&self, r: f64, h: f64, inv_h: f64) -> f64 {
         crate::with_kernel!(self.0, |k| Kernel::<D>::dwdr_inv_h(&k, r, h, inv_h))
+    }
+
+    #[inline(always)]
+    fn value_lanes(&self, r: Lanes, h: Lanes, inv_h: Lanes) -> Lanes {
+        crate::with_kernel!(self.0, |k| Kernel::<D>::value_lanes(&k, r, h, inv_h))
+    }
+
+    #[inline(always)]
+    fn dwdr_lanes(&self, r: Lanes, h: Lanes, inv_h: Lanes) -> Lanes {
+        crate::with_kernel!(self.0, |k| Kernel::<D>::dwdr_lanes(&k, r, h, inv_h))
+    }
+
+    #[inline(always)]
+    fn gradient_lanes(&self, xij: &LaneVector<D>, r: Lanes, h: Lanes, inv_h: Lanes) -> LaneVector<D> {
+        crate::with_kernel!(self.0, |k| Kernel::<D>::gradient_lanes(&k, xij, r, h, inv_h))
     }
 
     #[inline(always)]

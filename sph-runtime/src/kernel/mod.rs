@@ -41,6 +41,7 @@ pub use kind::KernelKind;
 pub use quintic_spline::QuinticSpline;
 pub use wendland::{WendlandC2, WendlandC4, WendlandC6};
 
+use crate::lanes::{LaneVector, Lanes};
 use crate::types::Vector;
 
 /// A smoothing kernel in `D` dimensions, radially symmetric with compact support.
@@ -101,5 +102,26 @@ pub trait Kernel<const D: usize>: Copy + Send + Sync + 'static {
     #[inline(always)]
     fn gradient_inv_h(&self, xij: &Vector<D>, r: f64, h: f64, inv_h: f64) -> Vector<D> {
         if r > 1e-12 * h { xij * (self.dwdr_inv_h(r, h, inv_h) / r) } else { Vector::zeros() }
+    }
+
+    /// [`value_inv_h`](Self::value_inv_h) in every lane (the lane pair loops). By default lane
+    /// by lane through it; a kernel whose shape is branch-free computes all lanes at once.
+    #[inline(always)]
+    fn value_lanes(&self, r: Lanes, h: Lanes, inv_h: Lanes) -> Lanes {
+        Lanes::build(|k| self.value_inv_h(r[k], h[k], inv_h[k]))
+    }
+
+    /// [`dwdr_inv_h`](Self::dwdr_inv_h) in every lane, as [`value_lanes`](Self::value_lanes).
+    #[inline(always)]
+    fn dwdr_lanes(&self, r: Lanes, h: Lanes, inv_h: Lanes) -> Lanes {
+        Lanes::build(|k| self.dwdr_inv_h(r[k], h[k], inv_h[k]))
+    }
+
+    /// [`gradient_inv_h`](Self::gradient_inv_h) in every lane: each lane the bits of the
+    /// scalar gradient with that lane's values.
+    #[inline(always)]
+    fn gradient_lanes(&self, xij: &LaneVector<D>, r: Lanes, h: Lanes, inv_h: Lanes) -> LaneVector<D> {
+        let factor = self.dwdr_lanes(r, h, inv_h) / r;
+        *xij * Lanes::select(r.gt(h * 1e-12), factor, Lanes::splat(0.0))
     }
 }

@@ -1,5 +1,7 @@
 //! The dimension-dependent factor σ_D / h^D shared by every kernel.
 
+use crate::lanes::Lanes;
+
 /// σ_D / h^D, for the normalisation constants `sigma` = [σ_1, σ_2, σ_3] and `inv_h` = 1/h.
 ///
 /// The kernels are defined for D = 1, 2 and 3 only: any other `D` is rejected when the
@@ -45,4 +47,33 @@ pub(crate) fn radial_derivative<const D: usize>(
 ) -> f64 {
     let dw = if r < radius * h { slope(r * inv_h) } else { 0.0 };
     sigma_over_h_pow::<D>(sigma, inv_h) * inv_h * dw
+}
+
+/// [`radial`] in every lane, with the shape computed in all lanes and zero selected beyond
+/// the support: lane by lane the bits of [`radial`].
+#[inline(always)]
+pub(crate) fn radial_lanes<const D: usize>(
+    sigma: [f64; 3],
+    radius: f64,
+    r: Lanes,
+    h: Lanes,
+    inv_h: Lanes,
+    shape: impl FnOnce(Lanes) -> Lanes,
+) -> Lanes {
+    let w = Lanes::select(r.lt(h * radius), shape(r * inv_h), Lanes::splat(0.0));
+    inv_h.map(|inv_h| sigma_over_h_pow::<D>(sigma, inv_h)) * w
+}
+
+/// [`radial_derivative`] in every lane, as [`radial_lanes`].
+#[inline(always)]
+pub(crate) fn radial_derivative_lanes<const D: usize>(
+    sigma: [f64; 3],
+    radius: f64,
+    r: Lanes,
+    h: Lanes,
+    inv_h: Lanes,
+    slope: impl FnOnce(Lanes) -> Lanes,
+) -> Lanes {
+    let dw = Lanes::select(r.lt(h * radius), slope(r * inv_h), Lanes::splat(0.0));
+    inv_h.map(|inv_h| sigma_over_h_pow::<D>(sigma, inv_h)) * inv_h * dw
 }

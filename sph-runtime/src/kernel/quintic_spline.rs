@@ -3,7 +3,8 @@
 use std::f64::consts::FRAC_1_PI;
 
 use super::Kernel;
-use super::norm::{radial, radial_derivative};
+use super::norm::{radial, radial_derivative, radial_derivative_lanes, radial_lanes};
+use crate::lanes::{Lanes, Real};
 
 /// The support radius in units of h. The cut-off is tested on r against `RADIUS * h`, the
 /// same product as [`Kernel::support`], not on q = r/h, so that W = 0 exactly at
@@ -15,10 +16,31 @@ const SIGMA: [f64; 3] = [1.0 / 120.0, 7.0 / 478.0 * FRAC_1_PI, 1.0 / 120.0 * FRA
 
 /// t⁴ and t⁵ by three multiplications.
 #[inline(always)]
-fn pow4_pow5(t: f64) -> (f64, f64) {
+fn pow4_pow5<R: Real>(t: R) -> (R, R) {
     let t2 = t * t;
     let t4 = t2 * t2;
     (t4, t4 * t)
+}
+
+/// The shape (3 − q)⁵₊ − 6 (2 − q)⁵₊ + 15 (1 − q)⁵₊, for one lane or several.
+///
+/// Without branches on q (hard to predict over a neighbour list): beyond a knot the term is
+/// (0)⁵ = 0, and adding or subtracting 0 changes no bit, so this is the piecewise sum exactly.
+#[inline(always)]
+fn shape<R: Real>(q: R) -> R {
+    let mut w = pow4_pow5((R::constant(3.0) - q).positive_part()).1;
+    w -= pow4_pow5((R::constant(2.0) - q).positive_part()).1 * 6.0;
+    w += pow4_pow5((R::constant(1.0) - q).positive_part()).1 * 15.0;
+    w
+}
+
+/// The slope of [`shape`] over −5: (3 − q)⁴₊ − 6 (2 − q)⁴₊ + 15 (1 − q)⁴₊, branch-free as it.
+#[inline(always)]
+fn slope<R: Real>(q: R) -> R {
+    let mut dw = pow4_pow5((R::constant(3.0) - q).positive_part()).0;
+    dw -= pow4_pow5((R::constant(2.0) - q).positive_part()).0 * 6.0;
+    dw += pow4_pow5((R::constant(1.0) - q).positive_part()).0 * 15.0;
+    dw * -5.0
 }
 
 /// The quintic B-spline (M6) kernel, support 3h.
@@ -59,15 +81,7 @@ impl<const D: usize> Kernel<D> for QuinticSpline {
 
     #[inline(always)]
     fn value_inv_h(&self, r: f64, h: f64, inv_h: f64) -> f64 {
-        radial::<D>(SIGMA, RADIUS, r, h, inv_h, |q| {
-            // Without branches on q (hard to predict over a neighbour list): beyond a knot
-            // the term is (0)⁵ = 0, and adding or subtracting 0 changes no bit, so this is
-            // the piecewise sum exactly.
-            let mut w = pow4_pow5((3.0 - q).max(0.0)).1;
-            w -= 6.0 * pow4_pow5((2.0 - q).max(0.0)).1;
-            w += 15.0 * pow4_pow5((1.0 - q).max(0.0)).1;
-            w
-        })
+        radial::<D>(SIGMA, RADIUS, r, h, inv_h, shape)
     }
 
     #[inline(always)]
@@ -77,12 +91,16 @@ impl<const D: usize> Kernel<D> for QuinticSpline {
 
     #[inline(always)]
     fn dwdr_inv_h(&self, r: f64, h: f64, inv_h: f64) -> f64 {
-        radial_derivative::<D>(SIGMA, RADIUS, r, h, inv_h, |q| {
-            // Branch-free, exactly as the value.
-            let mut dw = pow4_pow5((3.0 - q).max(0.0)).0;
-            dw -= 6.0 * pow4_pow5((2.0 - q).max(0.0)).0;
-            dw += 15.0 * pow4_pow5((1.0 - q).max(0.0)).0;
-            -5.0 * dw
-        })
+        radial_derivative::<D>(SIGMA, RADIUS, r, h, inv_h, slope)
+    }
+
+    #[inline(always)]
+    fn value_lanes(&self, r: Lanes, h: Lanes, inv_h: Lanes) -> Lanes {
+        radial_lanes::<D>(SIGMA, RADIUS, r, h, inv_h, shape)
+    }
+
+    #[inline(always)]
+    fn dwdr_lanes(&self, r: Lanes, h: Lanes, inv_h: Lanes) -> Lanes {
+        radial_derivative_lanes::<D>(SIGMA, RADIUS, r, h, inv_h, slope)
     }
 }

@@ -184,12 +184,40 @@ fn assert_positive_and_decreasing<const D: usize, K: Kernel<D>>(kernel: K) {
     }
 }
 
+/// The lane forms give, lane by lane, the scalar forms' bits: at radii inside and beyond the
+/// support, at r = 0, with h per lane.
+fn assert_lanes_are_the_scalar_bits<const D: usize, K: Kernel<D>>(kernel: K) {
+    use crate::lanes::{LaneVector, Lanes};
+    let direction = Vector::<D>::from_iterator([0.48, 0.6, 0.64].into_iter().take(D)).normalize();
+    for step in 0..60 {
+        let r = Lanes::build(|k| (step * 4 + k) as f64 * 0.013 * H);
+        let h = Lanes::build(|k| H * (1.0 + 0.1 * k as f64));
+        let inv_h = h.recip();
+        let x = LaneVector::<D>::build(|a, _| r * direction[a]);
+        let (w, dw, grad) =
+            (kernel.value_lanes(r, h, inv_h), kernel.dwdr_lanes(r, h, inv_h), kernel.gradient_lanes(&x, r, h, inv_h));
+        for k in 0..4 {
+            let (rk, hk) = (r[k], h[k]);
+            assert_eq!(w[k].to_bits(), kernel.value_inv_h(rk, hk, 1.0 / hk).to_bits(), "{} W({rk})", K::NAME);
+            assert_eq!(dw[k].to_bits(), kernel.dwdr_inv_h(rk, hk, 1.0 / hk).to_bits(), "{} dW/dr({rk})", K::NAME);
+            assert_eq!(grad.lane(k), kernel.gradient_inv_h(&x.lane(k), rk, hk, 1.0 / hk), "{} ∇W({rk})", K::NAME);
+        }
+    }
+}
+
 /// One module of tests per kernel; the numbers are the cells per h of the normalisation
 /// quadrature in 1D, 2D and 3D and of the off-lattice gradient sums in 2D and 3D.
 macro_rules! kernel_tests {
     ($($module:ident: $kernel:expr, normalised $n1:expr, $n2:expr, $n3:expr;)*) => {$(
         mod $module {
             use super::*;
+
+            #[test]
+            fn lanes_are_the_scalar_bits() {
+                assert_lanes_are_the_scalar_bits::<1, _>($kernel);
+                assert_lanes_are_the_scalar_bits::<2, _>($kernel);
+                assert_lanes_are_the_scalar_bits::<3, _>($kernel);
+            }
 
             #[test]
             fn normalised_1d() {

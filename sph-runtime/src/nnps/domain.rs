@@ -3,6 +3,7 @@
 use std::fmt::Write;
 
 use crate::error::{Result, SphError};
+use crate::lanes::{LaneVector, Lanes};
 use crate::types::Vector;
 
 /// An axis-aligned box `[lo, hi]` in `D` dimensions, periodic or not on each axis.
@@ -96,6 +97,27 @@ impl<const D: usize> Domain<D> {
         d
     }
 
+    /// [`min_image`](Self::min_image) in every lane, with its bits lane by lane: one period
+    /// off in all lanes at once, a farther image (a lane still beyond half a period) lane by
+    /// lane.
+    #[inline(always)]
+    pub fn min_image_lanes(&self, mut d: LaneVector<D>) -> LaneVector<D> {
+        for a in 0..D {
+            if !self.periodic[a] {
+                continue;
+            }
+            let (l, half) = (self.length[a], Lanes::splat(self.half_length[a]));
+            let c = d.0[a][0];
+            let once = Lanes::select(c.abs().gt(half), c - Lanes::splat(l).copysign(c), c);
+            d.0[a][0] = if once.abs().gt(half).any() {
+                once.map(|x| if x.abs() > self.half_length[a] { x - l * (x / l).round() } else { x })
+            } else {
+                once
+            };
+        }
+        d
+    }
+
     /// The position brought into `[lo, hi)` on the periodic axes (any distance outside);
     /// non-periodic axes are left as they are.
     #[inline]
@@ -159,6 +181,21 @@ mod tests {
             assert!((d[0].abs() - best.abs()).abs() < 1e-12, "{dx}: {} vs {best}", d[0]);
             assert!(d[0].abs() <= 1.0 + 1e-12);
             assert_eq!(d[1], 1.7, "non-periodic axis untouched");
+        }
+    }
+
+    #[test]
+    fn min_image_lanes_has_the_scalar_bits() {
+        let dom = unit_box();
+        let cases = [0.3, -0.3, 0.99, 1.01, -1.01, 2.5, -2.5, 7.9, -13.2, 0.0, 1.0, -1.0];
+        for chunk in cases.chunks(4) {
+            let d = crate::lanes::LaneVector::<2>::build(|a, _| {
+                crate::lanes::Lanes::build(|k| if a == 0 { chunk[k] } else { 1.7 * chunk[k] })
+            });
+            let lanes = dom.min_image_lanes(d);
+            for (k, separation) in chunk.iter().enumerate() {
+                assert_eq!(lanes.lane(k), dom.min_image(d.lane(k)), "{separation}");
+            }
         }
     }
 

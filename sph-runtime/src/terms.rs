@@ -48,9 +48,6 @@ pub fn morris_factor<V: PairVector>(xij: &V, dwij: &V, r2ij: V::Real, hij: V::Re
     xij.dot(dwij) / (r2ij + V::Real::constant(0.01) * hij * hij)
 }
 
-/// The names `#[equation]` lets a lane body call (its vocabulary lists the same).
-pub const NAMES: &[&str] = &["volume_factor", "harmonic_mean", "density_weighted_mean", "morris_factor"];
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -25,8 +25,8 @@ use crate::model::{ArgRole, Equation, Passing, Phase, Side};
 pub const METHODS: &[&str] =
     &["dot", "norm", "norm_squared", "transpose", "trace", "sqrt", "abs", "recip", "max", "min", "powi", "exp"];
 
-/// Functions a lane body may call: the runtime's pair terms (`sph_runtime::terms::NAMES`),
-/// generic over one lane or several.
+/// Functions a lane body may call: the runtime's pair terms (`sph_runtime::terms`), generic
+/// over one lane or several. A term added there is added here.
 pub const HELPERS: &[&str] = &["volume_factor", "harmonic_mean", "density_weighted_mean", "morris_factor"];
 
 /// Constructors a lane body may call, as `Vector::zeros()`: type and function.

@@ -7,7 +7,7 @@ use std::ops::{Add, AddAssign, Div, DivAssign, Index, Mul, MulAssign, Neg, Sub, 
 
 use nalgebra::SMatrix;
 
-use super::scalar::{Lanes, Mask};
+use super::scalar::Lanes;
 
 /// An `R × C` matrix per lane: entry (r, c) of every lane in `self.0[r][c]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -66,12 +66,6 @@ impl<const R: usize, const C: usize> LaneMatrix<R, C> {
     #[inline(always)]
     pub fn zip(self, other: Self, f: impl Fn(Lanes, Lanes) -> Lanes) -> Self {
         LaneMatrix::build(|r, c| f(self.0[r][c], other.0[r][c]))
-    }
-
-    /// `if_true` in the lanes where `mask` holds, `if_false` elsewhere.
-    #[inline(always)]
-    pub fn select(mask: Mask, if_true: Self, if_false: Self) -> Self {
-        if_true.zip(if_false, |a, b| Lanes::select(mask, a, b))
     }
 
     /// The transpose, lane by lane.

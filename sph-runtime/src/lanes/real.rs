@@ -97,9 +97,6 @@ pub trait LaneValue: Copy {
 
     /// `self` in every lane.
     fn splat(self) -> Self::Lanes;
-
-    /// The sum over the lanes, in [`Lanes::sum`]'s order.
-    fn sum(lanes: &Self::Lanes) -> Self;
 }
 
 impl LaneValue for f64 {
@@ -114,11 +111,6 @@ impl LaneValue for f64 {
     fn splat(self) -> Lanes {
         Lanes::splat(self)
     }
-
-    #[inline(always)]
-    fn sum(lanes: &Lanes) -> f64 {
-        lanes.sum()
-    }
 }
 
 impl<const R: usize, const C: usize> LaneValue for SMatrix<f64, R, C> {
@@ -132,11 +124,6 @@ impl<const R: usize, const C: usize> LaneValue for SMatrix<f64, R, C> {
     #[inline(always)]
     fn splat(self) -> LaneMatrix<R, C> {
         LaneMatrix::splat(self)
-    }
-
-    #[inline(always)]
-    fn sum(lanes: &LaneMatrix<R, C>) -> SMatrix<f64, R, C> {
-        lanes.sum()
     }
 }
 

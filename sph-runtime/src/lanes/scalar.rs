@@ -33,6 +33,12 @@ impl Mask {
         self.0.to_bitmask() != 0
     }
 
+    /// Bit `k` set where lane `k` holds.
+    #[inline(always)]
+    pub fn bits(self) -> u32 {
+        self.0.to_bitmask()
+    }
+
     /// Both masks.
     #[inline(always)]
     pub fn and(self, other: Mask) -> Mask {
@@ -273,6 +279,7 @@ mod tests {
         assert_eq!(a.sum(), (1.5 - 2.0) + (3.25 + 0.1));
         let mask = a.lt(b);
         assert_eq!(mask.to_array(), [false, true, false, true]);
+        assert_eq!(mask.bits(), 0b1010);
         assert_eq!(Lanes::select(mask, a, b), Lanes::new([0.3, -2.0, -1.0, 0.1]));
         assert!(!mask.all() && a.eq_lanes(a).all());
     }

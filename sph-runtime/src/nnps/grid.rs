@@ -254,10 +254,11 @@ impl<const D: usize> Grid<D> {
         std::array::from_fn(|a| self.span(a, k[a], reach[a]))
     }
 
-    /// Calls `f(first, last)` for every run of consecutive linear cells `first..=last` of the
+    /// Calls `f(first, last, k)` for every run of consecutive linear cells `first..=last` of the
     /// block of cells that `spans` describes, in ascending cell order: runs along axis 0, for
-    /// every combination of the coordinates on the other axes.
-    pub(crate) fn for_each_run(&self, spans: &[Span; D], mut f: impl FnMut(usize, usize)) {
+    /// every combination of the coordinates on the other axes. `k` holds the coordinates of
+    /// cell `first` (so that a caller needs no division to find them).
+    pub(crate) fn for_each_run(&self, spans: &[Span; D], mut f: impl FnMut(usize, usize, &[usize; D])) {
         if D == 0 {
             return;
         }
@@ -267,7 +268,8 @@ impl<const D: usize> Grid<D> {
         loop {
             let base: usize = (1..D).map(|a| k[a] * self.strides[a]).sum();
             for &(first, last) in spans[0].runs() {
-                f(base + first, base + last);
+                k[0] = first;
+                f(base + first, base + last, &k);
             }
             let mut a = 1;
             loop {
@@ -304,7 +306,10 @@ mod tests {
 
     fn cells_visited(g: &Grid<2>, k: [usize; 2]) -> Vec<usize> {
         let mut out = Vec::new();
-        g.for_each_run(&g.spans(&k, &[1, 1]), |a, b| out.extend(a..=b));
+        g.for_each_run(&g.spans(&k, &[1, 1]), |a, b, first| {
+            assert_eq!(*first, g.coords(a), "the coordinates of the run's first cell");
+            out.extend(a..=b)
+        });
         out
     }
 
@@ -367,7 +372,7 @@ mod tests {
         assert_eq!(g.reach(0, 2.5), 3);
         assert_eq!(g.reach(0, 1e300), g.dims()[0]);
         let mut out = Vec::new();
-        g.for_each_run(&g.spans(&[0, 0], &[2, 0]), |a, b| out.extend(a..=b));
+        g.for_each_run(&g.spans(&[0, 0], &[2, 0]), |a, b, _| out.extend(a..=b));
         assert_eq!(out, vec![0, 1, 2, 7, 8]);
     }
 }

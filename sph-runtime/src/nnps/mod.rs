@@ -40,7 +40,8 @@
 //! ([`Domain::min_image`]); a particle is its own neighbour. No ghost particles are made.
 //! Each task fills one block of [`ROWS_PER_BLOCK`] consecutive rows in place, with one pass
 //! over the candidates (no count pass): every candidate of a row is written after the kept
-//! ones and kept by advancing a count, without a branch on the outcome. A list rebuilt into
+//! ones and kept by advancing a count, without a branch on the outcome; sources in cell order
+//! are tested four at a time ([`Lanes`](crate::lanes::Lanes)), with the scalar test's bits. A list rebuilt into
 //! the same [`NeighbourList`] ([`NeighbourSearch::neighbour_list_into`]) reuses the blocks'
 //! memory. Destinations sorted by cell share the runs of source particles of their stencil,
 //! computed once per cell; sources in cell order are read as contiguous slices; away from

@@ -11,6 +11,7 @@ use super::domain::Domain;
 use super::grid::Grid;
 use super::neighbour_list::{Block, NeighbourList, ROWS_PER_BLOCK};
 use crate::error::{Result, SphError};
+use crate::lanes::{LANES, LaneVector, Lanes};
 use crate::particles::{ParticleSet, Particles, names};
 use crate::types::Vector;
 
@@ -131,9 +132,17 @@ impl<const D: usize> NeighbourSearch<D> {
                 let (xi, si) = (xd[i], rs * hd[i]);
                 // Without branches on the outcome, as in a list build.
                 let n = if si >= src_support {
-                    narrow_row(domain, xi, xs, row, &mut found, |_| si)
+                    narrow_row(domain, xi, xs, row, &mut found, |_| Lanes::splat(si), |_| si)
                 } else {
-                    narrow_row(domain, xi, xs, row, &mut found, |j| si.max(rs * hs[j]))
+                    narrow_row(
+                        domain,
+                        xi,
+                        xs,
+                        row,
+                        &mut found,
+                        |j| Lanes::splat(si).max(Lanes::build(|k| rs * hs[j[k]])),
+                        |j| si.max(rs * hs[j]),
+                    )
                 };
                 block.push_row(&found[..n]);
             }
@@ -174,7 +183,7 @@ impl<const D: usize> NeighbourSearch<D> {
         let support = rs * h.max(s.cells.h_max);
         let reach = std::array::from_fn(|a| grid.reach(a, support));
         let start = &s.cells.start;
-        grid.for_each_run(&grid.spans(&k, &reach), |first, last| {
+        grid.for_each_run(&grid.spans(&k, &reach), |first, last, _| {
             let run = start[first] as usize..start[last + 1] as usize;
             let mut visit = |j: usize| {
                 let d = self.domain.min_image(x - s.x[j]);
@@ -288,7 +297,7 @@ impl<const D: usize> RowBuilder<'_, D> {
     fn fill_rows<const IN_ORDER: bool>(&self, dst: &SetView<'_, D>, rows: Range<usize>, block: &mut Block) {
         // The cells around the current destination cell; destinations sorted by cell share
         // them, so they are recomputed only when the cell changes.
-        let mut stencil: Vec<StencilCell<D>> = Vec::with_capacity((2 * self.grid.stencil_reach() + 1).pow(D as u32));
+        let mut stencil: Vec<StencilRun<D>> = Vec::with_capacity((2 * self.grid.stencil_reach() + 1).pow(D as u32));
         let mut stencil_cell = u32::MAX;
         let mut cell_lo = Vector::<D>::zeros();
         let mut images = true;
@@ -299,8 +308,9 @@ impl<const D: usize> RowBuilder<'_, D> {
             if cell != stencil_cell {
                 let k = self.grid.coords(cell as usize);
                 let candidates = self.stencil(&k, &mut stencil);
-                if found.len() < candidates {
-                    found.resize(candidates, 0);
+                // The lanes of a run's last four may write up to three past its candidates.
+                if found.len() < candidates + LANES {
+                    found.resize(candidates + LANES, 0);
                 }
                 images = !self.in_box || self.grid.needs_images(&k);
                 cell_lo = self.grid.cell_lo(&k);
@@ -317,47 +327,49 @@ impl<const D: usize> RowBuilder<'_, D> {
         }
     }
 
-    /// The non-empty source cells within the grid's stencil reach of cell coordinates `k`, ascending,
-    /// each with its run of particles and where it lies (see [`StencilCell`]), or, where
-    /// cells are not skipped, the runs of consecutive cells; gives the number of particles in
-    /// them.
-    fn stencil(&self, k: &[usize; D], stencil: &mut Vec<StencilCell<D>>) -> usize {
+    /// The runs of source cells within the grid's stencil reach of cell coordinates `k`
+    /// (consecutive cells along axis 0), ascending, each with its cells' particles and where
+    /// they lie (see [`StencilRun`]); where cells are not skipped, runs that touch are merged.
+    /// Gives the number of particles in them.
+    fn stencil(&self, k: &[usize; D], stencil: &mut Vec<StencilRun<D>>) -> usize {
         stencil.clear();
         let start = &self.src.cells.start;
         let dims = self.grid.dims();
-        let spans = self.grid.spans(k, &[self.grid.stencil_reach(); D]);
+        let reach = self.grid.stencil_reach();
+        let spans = self.grid.spans(k, &[reach; D]);
+        let code = |ax: usize, kc: usize| offset_code(k[ax], kc, dims[ax], self.domain.is_periodic(ax), reach);
         let mut candidates = 0;
-        self.grid.for_each_run(&spans, |first, last| {
+        self.grid.for_each_run(&spans, |first, last, kc| {
+            let (a, b) = (start[first], start[last + 1]);
+            if a == b {
+                return;
+            }
+            candidates += (b - a) as usize;
             if !skips_cells::<D>() {
-                // One run of consecutive cells, merged with the previous one if they touch.
-                let (a, b) = (start[first], start[last + 1]);
-                candidates += (b - a) as usize;
                 match stencil.last_mut() {
-                    _ if a == b => {}
-                    Some(prev) if prev.run.1 == a => prev.run.1 = b,
-                    _ => stencil.push(StencilCell { run: (a, b), side: [0; D] }),
+                    Some(prev) if prev.starts[prev.cells as usize] == a => prev.starts[prev.cells as usize] = b,
+                    _ => stencil.push(StencilRun::whole(a, b)),
                 }
                 return;
             }
-            for c in first..=last {
-                let (a, b) = (start[c], start[c + 1]);
-                if a == b {
-                    continue;
-                }
-                candidates += (b - a) as usize;
-                let kc = self.grid.coords(c);
-                let side = std::array::from_fn(|ax| {
-                    offset_code(k[ax], kc[ax], dims[ax], self.domain.is_periodic(ax), self.grid.stencil_reach())
-                });
-                stencil.push(StencilCell { run: (a, b), side });
+            debug_assert!(last - first < CODES, "a run of a stencil spans at most its width");
+            let mut run = StencilRun::whole(a, b);
+            run.cells = (last - first + 1) as u8;
+            for (c, cell) in (first..=last).enumerate() {
+                run.starts[c] = start[cell];
+                run.codes[c] = code(0, kc[0] + c);
             }
+            run.starts[run.cells as usize] = b;
+            run.side = std::array::from_fn(|ax| if ax == 0 { 0 } else { code(ax, kc[ax]) });
+            stencil.push(run);
         });
         candidates
     }
 
     /// The squared distances from `xi` to the cells up to the stencil's reach from its own (at
-    /// `cell_lo`) on each axis, indexed by [`StencilCell::side`]; never more than the true
-    /// distances, also for a particle that has left its cell since binning.
+    /// `cell_lo`) on each axis, indexed by [`StencilRun::codes`] and [`StencilRun::side`];
+    /// never more than the true distances, also for a particle that has left its cell since
+    /// binning.
     #[inline(always)]
     fn face_distances(&self, xi: &Vector<D>, cell_lo: &Vector<D>) -> [[f64; CODES]; D] {
         let (side, length) = (self.grid.side(), self.domain.length());
@@ -383,19 +395,22 @@ impl<const D: usize> RowBuilder<'_, D> {
     }
 
     /// Writes the neighbours of a destination at `xi` with smoothing length `hi` to the front
-    /// of `found` (as long as all candidates of `stencil`) and gives their number. In 3D, cells
-    /// whose distance from `xi` (from `faces`) exceeds the largest support are skipped: of the
-    /// 5³ cells of half the support, those off the sphere's edges and corners.
+    /// of `found` (as long as all candidates of `stencil`, and [`LANES`] more) and gives their
+    /// number. In 3D, cells whose distance from `xi` (from `faces`) exceeds the largest support
+    /// are skipped: of the 5³ cells of half the support, those off the sphere's edges and
+    /// corners.
     ///
     /// Without branches on the outcome: every candidate is written at the end of the kept ones
     /// and kept by advancing the count, since whether a candidate is in is hard to predict.
-    /// With `IMAGES` false the separation is taken as it is (see [`Grid::needs_images`]).
+    /// Sources in cell order are tested four at a time ([`Lanes`]), with the scalar test's
+    /// bits lane by lane. With `IMAGES` false the separation is taken as it is (see
+    /// [`Grid::needs_images`]).
     #[inline(always)]
     fn row<const IN_ORDER: bool, const IMAGES: bool>(
         &self,
         xi: Vector<D>,
         hi: f64,
-        stencil: &[StencilCell<D>],
+        stencil: &[StencilRun<D>],
         faces: &[[f64; CODES]; D],
         found: &mut [u32],
     ) -> usize {
@@ -408,6 +423,7 @@ impl<const D: usize> RowBuilder<'_, D> {
         // In or not: r² < (rs max(hi, hj) + skin)², with max(rs hi, rs hj) the same rounding
         // as rs max(hi, hj); adding a skin of 0 changes no bit.
         let skin = self.skin;
+        let here = LaneVector::<D>::splat(xi);
         let within = |xj: &Vector<D>, hj: f64| {
             let d = xi - xj;
             let r2 = if IMAGES { self.domain.min_image(d) } else { d }.norm_squared();
@@ -415,19 +431,42 @@ impl<const D: usize> RowBuilder<'_, D> {
             r2 < s * s
         };
         let mut n = 0;
-        for cell in stencil {
-            if skips_cells::<D>() {
-                let gap2: f64 = (0..D).map(|a| faces[a][cell.side[a] as usize]).sum();
-                if gap2 >= reach2 {
+        for run in stencil {
+            let (a, b) = if skips_cells::<D>() {
+                // The run's cells within reach. Their distances on axis 0 grow away from the
+                // destination's cell, so they are consecutive: one loop over their particles.
+                let (mut first, mut end) = (run.cells as usize, 0);
+                for c in 0..run.cells as usize {
+                    let gap2 = (1..D).fold(faces[0][run.codes[c] as usize], |g, a| g + faces[a][run.side[a] as usize]);
+                    if gap2 < reach2 {
+                        first = first.min(c);
+                        end = c + 1;
+                    }
+                }
+                if first >= end {
                     continue;
                 }
-            }
-            let (a, b) = (cell.run.0 as usize, cell.run.1 as usize);
+                (run.starts[first] as usize, run.starts[end] as usize)
+            } else {
+                (run.starts[0] as usize, run.starts[run.cells as usize] as usize)
+            };
             if IN_ORDER {
-                // Particle k of the run is source index a + k: contiguous reads.
-                for (k, (xj, &hj)) in x[a..b].iter().zip(&h[a..b]).enumerate() {
-                    found[n] = (a + k) as u32;
-                    n += usize::from(within(xj, hj));
+                // The run's particles are source indices a..b, read four at a time, the last
+                // chunk's lanes past the run repeating its last particle and left out.
+                for k in (a..b).step_by(LANES) {
+                    let mut j = [0; LANES];
+                    for (l, j) in j.iter_mut().enumerate() {
+                        *j = (k + l).min(b - 1);
+                    }
+                    let there = LaneVector::<D>::build(|ax, _| Lanes::build(|l| x[j[l]][ax]));
+                    let d = here - there;
+                    let r2 = if IMAGES { self.domain.min_image_lanes(d) } else { d }.norm_squared();
+                    let s = Lanes::splat(si).max(Lanes::build(|l| h[j[l]]) * rs) + skin;
+                    let inside = r2.lt(s * s).bits() & ((1 << (b - k).min(LANES)) - 1);
+                    for l in 0..LANES {
+                        found[n] = (k + l) as u32;
+                        n += ((inside >> l) & 1) as usize;
+                    }
                 }
             } else {
                 for &j in &self.src.cells.sorted[a..b] {
@@ -442,7 +481,10 @@ impl<const D: usize> RowBuilder<'_, D> {
 
 /// Writes the entries `j` of `row` with |x_i − x_j| (minimum image) < `support(j)` to the front
 /// of `found` and gives their number, in the order of `row`, without branches on the outcome.
-/// Generic in `support` so that a constant one is folded into the loop.
+/// Four entries at a time ([`Lanes`]; `lane_support` is `support` of four), the last
+/// `len % 4` one by one, with the same bits either way: the lanes' minimum image, squares and
+/// sums are the scalar ones lane by lane. Generic in the supports so that a constant one is
+/// folded into the loop.
 #[inline(always)]
 fn narrow_row<const D: usize>(
     domain: &Domain<D>,
@@ -450,10 +492,27 @@ fn narrow_row<const D: usize>(
     xs: &[Vector<D>],
     row: &[u32],
     found: &mut [u32],
+    lane_support: impl Fn(&[usize; LANES]) -> Lanes,
     support: impl Fn(usize) -> f64,
 ) -> usize {
+    let (chunks, rest) = row.as_chunks::<LANES>();
+    let here = LaneVector::<D>::splat(xi);
     let mut n = 0;
-    for &j in row {
+    for chunk in chunks {
+        let mut j = [0; LANES];
+        for (j, &c) in j.iter_mut().zip(chunk) {
+            *j = c as usize;
+        }
+        let there = LaneVector::<D>::build(|a, _| Lanes::build(|k| xs[j[k]][a]));
+        let r2 = domain.min_image_lanes(here - there).norm_squared();
+        let s = lane_support(&j);
+        let inside = r2.lt(s * s).bits();
+        for (k, &c) in chunk.iter().enumerate() {
+            found[n] = c;
+            n += ((inside >> k) & 1) as usize;
+        }
+    }
+    for &j in rest {
         let r2 = domain.min_image(xi - xs[j as usize]).norm_squared();
         let s = support(j as usize);
         found[n] = j;
@@ -494,11 +553,25 @@ fn offset_code(k: usize, kc: usize, n: usize, periodic: bool, reach: usize) -> u
     code as u8
 }
 
-/// One source cell of a destination cell's stencil.
+/// A run of consecutive source cells (along axis 0) of a destination cell's stencil.
 #[derive(Debug, Clone, Copy)]
-struct StencilCell<const D: usize> {
-    /// Its particles, `sorted[run.0..run.1]` (`run.0..run.1` themselves when in cell order).
-    run: (u32, u32),
-    /// Where it lies on each axis ([`offset_code`]).
+struct StencilRun<const D: usize> {
+    /// The particles of its `c`-th cell are `sorted[starts[c]..starts[c + 1]]`
+    /// (`starts[c]..starts[c + 1]` themselves when in cell order), for `c < cells`.
+    starts: [u32; CODES + 1],
+    /// The number of its cells (1 for a merged run where cells are not skipped).
+    cells: u8,
+    /// Where each cell lies on axis 0 ([`offset_code`]).
+    codes: [u8; CODES],
+    /// Where the run lies on the other axes ([`offset_code`]; entry 0 unused).
     side: [u8; D],
+}
+
+impl<const D: usize> StencilRun<D> {
+    /// The particles `a..b`, as one cell.
+    fn whole(a: u32, b: u32) -> Self {
+        let mut starts = [0; CODES + 1];
+        (starts[0], starts[1]) = (a, b);
+        StencilRun { starts, cells: 1, codes: [0; CODES], side: [0; D] }
+    }
 }

@@ -164,6 +164,45 @@ fn a_list_with_a_skin_keeps_every_pair_after_moves_under_half_the_skin() {
     assert!(list.pairs() > pairs);
 }
 
+/// Narrows a list with a skin after every particle moved by just under half the skin: the
+/// rows hold exactly the brute-force pairs, in the wide list's order.
+fn check_narrowing<const D: usize>(hi: [f64; D], n: usize, h: (f64, f64), seed: u64) {
+    let mut rng = rng(seed);
+    let dom = domain([0.0; D], hi, [true; D]);
+    let mut p = particles(vec![random_set("fluid", n, [0.0; D], hi, h, &mut rng)]);
+    let mut search = NeighbourSearch::new(dom.clone(), 2.0).unwrap();
+    let skin = 0.5 * h.0;
+    search.set_skin(skin).unwrap();
+    search.rebuild(&mut p).unwrap();
+    let wide = search.neighbour_list(&p, 0, 0);
+    for x in p.sets_mut()[0].vector_mut("x").unwrap() {
+        let step = Vector::<D>::from_fn(|_, _| rng.random_range(-1.0..1.0));
+        *x = dom.wrap(*x + step * (0.4999 * skin / step.norm()));
+    }
+    let mut narrow = NeighbourList::new();
+    search.narrow_list_into(&p, 0, 0, &wide, &mut narrow).unwrap();
+    let want = brute_force(&dom, 2.0, &p.sets()[0], &p.sets()[0]);
+    let mut lengths = std::collections::BTreeSet::new();
+    for (i, want) in want.iter().enumerate() {
+        let row = narrow.neighbours(i);
+        let kept: Vec<u32> = wide.neighbours(i).iter().copied().filter(|j| want.contains(j)).collect();
+        assert_eq!(row, &kept[..], "particle {i}: the pairs within the support, in the wide list's order");
+        lengths.insert(wide.neighbours(i).len() % 4);
+    }
+    // Wide rows of every remainder of four: the lanes' last chunk is scalar.
+    assert_eq!(lengths.len(), 4);
+}
+
+#[test]
+fn narrowing_keeps_exactly_the_pairs_within_the_support() {
+    // One h (a destination's support bounds every pair's) and variable h (the source's may be
+    // larger), in 2D and 3D.
+    check_narrowing([1.0, 0.8], 3000, (0.03, 0.03), 31);
+    check_narrowing([1.0, 0.8], 3000, (0.02, 0.035), 32);
+    check_narrowing([1.0, 0.9, 0.8], 4000, (0.06, 0.06), 33);
+    check_narrowing([1.0, 0.9, 0.8], 4000, (0.045, 0.07), 34);
+}
+
 #[test]
 fn a_sparse_three_d_box_keeps_cells_a_support_wide() {
     // 40 particles in a box of 2³ with support 0.2: cells half the support wide would be 20³,

@@ -1,6 +1,9 @@
 //! The cost of the DSL: (a) continuity, pressure gradient and viscosity fused in one group
 //! against the same three as three groups; (b) the fused group against a hand-written Rust
-//! loop that computes the same thing over the same neighbour list.
+//! loop that computes the same thing over the same neighbour list, both one neighbour at a
+//! time (`fused-scalar`, `Group::lanes(false)`, against `hand-written`) and four at a time
+//! (`fused`, the macro's lane twins, against `hand-vectorised`, written with the same lane
+//! types and kernel lanes as the twins: the DSL's overhead, not the SIMD library's).
 //!
 //! `cargo bench --bench fusion`; the case is a jittered periodic lattice with a Taylor-Green
 //! velocity field, quintic spline with h = Δx (about 28 neighbours), as PySPH's example.
@@ -12,6 +15,7 @@ use equations::basic::{ContinuityEquation, MorrisViscosity, PressureGradient};
 use rayon::prelude::*;
 use sph_runtime::dsl::{Group, Stage, System};
 use sph_runtime::kernel::QuinticSpline;
+use sph_runtime::lanes::{LANES, LaneVector, Lanes};
 use sph_runtime::nnps::Domain;
 use sph_runtime::particles::{ScalarKind, VectorKind};
 use sph_runtime::prelude::*;
@@ -52,7 +56,7 @@ fn taylor_green(nx: usize) -> System<2> {
     system
 }
 
-fn fused() -> Box<dyn Stage<2>> {
+fn fused(lanes: bool) -> Box<dyn Stage<2>> {
     Group::new(
         "rates",
         "fluid",
@@ -60,6 +64,7 @@ fn fused() -> Box<dyn Stage<2>> {
         QuinticSpline,
         (ContinuityEquation, PressureGradient, MorrisViscosity { nu: NU }),
     )
+    .lanes(lanes)
     .boxed()
 }
 
@@ -107,17 +112,112 @@ fn hand_written(system: &mut System<2>) {
     });
 }
 
+/// [`hand_written`] four neighbours at a time: the sources' columns gathered into lanes, the
+/// pair quantities and the three terms lane-wise, the sums kept in lanes and added to the
+/// scalar sums of the last `len % 4` neighbours at the end, as a hand-vectorising engineer
+/// would write it with the runtime's lane types.
+fn hand_vectorised(system: &mut System<2>) {
+    let kernel = QuinticSpline;
+    let (particles, lists, domain) = system.split();
+    let list = lists.get(0, 0).expect("built in taylor_green");
+    let set = &mut particles.sets_mut()[0];
+    let arho_out = set.column_ptr::<ScalarKind>("arho").unwrap() as usize;
+    let acc_out = set.column_ptr::<VectorKind>("acc").unwrap() as usize;
+    let (x, v, h) = (set.vector("x").unwrap(), set.vector("v").unwrap(), set.scalar("h").unwrap());
+    let (m, rho, p) = (set.scalar("m").unwrap(), set.scalar("rho").unwrap(), set.scalar("p").unwrap());
+    (0..x.len()).into_par_iter().with_min_len(64).for_each(|i| {
+        let (mut arho, mut acc) = (0.0, Vector::<2>::zeros());
+        let (mut arho_lanes, mut acc_lanes) = (Lanes::splat(0.0), LaneVector::<2>::zeros());
+        let pi_rho2 = p[i] / (rho[i] * rho[i]);
+        let (xi, vi) = (LaneVector::<2>::splat(x[i]), LaneVector::<2>::splat(v[i]));
+        let (chunks, rest) = list.neighbours(i).as_chunks::<LANES>();
+        for chunk in chunks {
+            let mut j = [0; LANES];
+            for (j, &c) in j.iter_mut().zip(chunk) {
+                *j = c as usize;
+            }
+            let scalar = |column: &[f64]| Lanes::build(|k| column[j[k]]);
+            let vector = |column: &[Vector<2>]| LaneVector::<2>::build(|a, _| Lanes::build(|k| column[j[k]][a]));
+            let xij = domain.min_image_lanes(xi - vector(x));
+            let r2 = xij.norm_squared();
+            let r = r2.sqrt();
+            let hij = (Lanes::splat(h[i]) + scalar(h)) * 0.5;
+            let dwij = <QuinticSpline as Kernel<2>>::gradient_lanes(&kernel, &xij, r, hij, hij.recip());
+            let vij = vi - vector(v);
+            let (mj, rhoj, pj) = (scalar(m), scalar(rho), scalar(p));
+            arho_lanes += mj * vij.dot(&dwij);
+            acc_lanes -= dwij * (mj * (pj / (rhoj * rhoj) + pi_rho2));
+            let eta2 = hij * hij * 0.01;
+            acc_lanes += vij * (mj * 4.0 * NU / (rhoj + rho[i]) * xij.dot(&dwij) / (r2 + eta2));
+        }
+        for &j in rest {
+            let j = j as usize;
+            let xij = domain.min_image(x[i] - x[j]);
+            let r2 = xij.norm_squared();
+            let r = r2.sqrt();
+            let hij = 0.5 * (h[i] + h[j]);
+            let dwij = <QuinticSpline as Kernel<2>>::gradient(&kernel, &xij, r, hij);
+            let vij = v[i] - v[j];
+            arho += m[j] * vij.dot(&dwij);
+            acc -= dwij * (m[j] * (pi_rho2 + p[j] / (rho[j] * rho[j])));
+            let eta2 = 0.01 * hij * hij;
+            acc += vij * (m[j] * 4.0 * NU / (rho[i] + rho[j]) * xij.dot(&dwij) / (r2 + eta2));
+        }
+        // SAFETY: entry i is written by this iteration only; the columns outlive the loop.
+        unsafe {
+            *(arho_out as *mut f64).add(i) = arho + arho_lanes.sum();
+            *(acc_out as *mut Vector<2>).add(i) = acc + acc_lanes.sum();
+        }
+    });
+}
+
+/// One way of computing the rates.
+type Loop = fn(&mut System<2>);
+
+/// The rates `arho` and `acc` after `run`.
+fn rates(system: &mut System<2>, run: impl FnOnce(&mut System<2>)) -> (Vec<f64>, Vec<Vector<2>>) {
+    run(system);
+    let set = &system.particles().sets()[0];
+    (set.scalar("arho").unwrap().to_vec(), set.vector("acc").unwrap().to_vec())
+}
+
+/// Checks that the four loops compute the same rates (to round-off: the lanes sum in another
+/// order), so that the timings compare the same work.
+fn check_same_rates(system: &mut System<2>) {
+    let want = rates(system, |s| fused(false).run(s, 0.0, 0.0).unwrap());
+    let runs: [(&str, Loop); 3] = [
+        ("fused", |s| fused(true).run(s, 0.0, 0.0).unwrap()),
+        ("hand-written", hand_written),
+        ("hand-vectorised", hand_vectorised),
+    ];
+    let scale = want.1.iter().map(|a| a.norm()).fold(0.0, f64::max);
+    for (name, run) in runs {
+        let got = rates(system, run);
+        let arho = got.0.iter().zip(&want.0).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        let acc = got.1.iter().zip(&want.1).map(|(a, b)| (a - b).norm()).fold(0.0, f64::max);
+        assert!(arho < 1e-9 && acc < 1e-12 * scale, "{name}: arho off by {arho:e}, acc by {acc:e}");
+    }
+}
+
 fn benches(c: &mut Criterion) {
     let threads = [1, 2];
     let mut group = c.benchmark_group("rates");
     group.sample_size(20);
     for nx in [100, 300] {
         let mut system = taylor_green(nx);
+        check_same_rates(&mut system);
         for &n in &threads {
             let pool = rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap();
             let label = format!("nx{nx}/threads{n}");
-            let mut stage = fused();
+            let mut stage = fused(true);
             group.bench_function(BenchmarkId::new("fused", &label), |b| {
+                b.iter(|| pool.install(|| stage.run(&mut system, 0.0, 0.0).unwrap()))
+            });
+            group.bench_function(BenchmarkId::new("hand-vectorised", &label), |b| {
+                b.iter(|| pool.install(|| hand_vectorised(&mut system)))
+            });
+            let mut stage = fused(false);
+            group.bench_function(BenchmarkId::new("fused-scalar", &label), |b| {
                 b.iter(|| pool.install(|| stage.run(&mut system, 0.0, 0.0).unwrap()))
             });
             let mut stages = separate();

@@ -15,9 +15,10 @@ demo: setup
 	cargo run --release -- run tgv2d --scheme edac --nx 50 --re 100 --tf 2 --out out/tgv2d --overwrite
 
 # Optimised (the `ci` profile of Cargo.toml): the physics tests run real simulations at small resolution. Benchmarks are
-# built (so they keep compiling) but not run; run them with `cargo bench`. The schemes crate
-# has no unit tests, and a test build of it would compile every scheme a second time.
+# neither built nor run here (CI must stay under 20 minutes on a 2-core machine):
+# `cargo clippy --workspace --all-targets` compiles them before every stop, `cargo bench`
+# runs them. The schemes crate has no unit tests, and a test build of it would compile every
+# scheme a second time.
 test: setup
 	cargo test --workspace --exclude schemes --profile ci --lib --bins --tests
 	cargo test --workspace --profile ci --doc
-	cargo build --workspace --profile ci --benches

@@ -76,34 +76,35 @@ fn separate() -> Vec<Box<dyn Stage<2>>> {
     ]
 }
 
-/// The same three equations written by hand: one parallel loop over destinations, locals as
-/// accumulators, each output written once.
-fn hand_written(system: &mut System<2>) {
-    let kernel = QuinticSpline;
+/// The columns the three equations read at a destination and its sources.
+struct Columns<'a> {
+    x: &'a [Vector<2>],
+    v: &'a [Vector<2>],
+    h: &'a [f64],
+    m: &'a [f64],
+    rho: &'a [f64],
+    p: &'a [f64],
+}
+
+/// One parallel loop over destinations that writes `rates(columns, domain, i, neighbours)`
+/// (`arho`, `acc`) of each, once: the frame both hand-written loops share.
+fn by_hand(system: &mut System<2>, rates: impl Fn(&Columns, &Domain<2>, usize, &[u32]) -> (f64, Vector<2>) + Sync) {
     let (particles, lists, domain) = system.split();
     let list = lists.get(0, 0).expect("built in taylor_green");
     let set = &mut particles.sets_mut()[0];
     // Output columns as addresses, so the loop below can write its own entries in parallel.
     let arho_out = set.column_ptr::<ScalarKind>("arho").unwrap() as usize;
     let acc_out = set.column_ptr::<VectorKind>("acc").unwrap() as usize;
-    let (x, v, h) = (set.vector("x").unwrap(), set.vector("v").unwrap(), set.scalar("h").unwrap());
-    let (m, rho, p) = (set.scalar("m").unwrap(), set.scalar("rho").unwrap(), set.scalar("p").unwrap());
-    (0..x.len()).into_par_iter().with_min_len(64).for_each(|i| {
-        let (mut arho, mut acc) = (0.0, Vector::<2>::zeros());
-        let pi_rho2 = p[i] / (rho[i] * rho[i]);
-        for &j in list.neighbours(i) {
-            let j = j as usize;
-            let xij = domain.min_image(x[i] - x[j]);
-            let r2 = xij.norm_squared();
-            let r = r2.sqrt();
-            let hij = 0.5 * (h[i] + h[j]);
-            let dwij = <QuinticSpline as Kernel<2>>::gradient(&kernel, &xij, r, hij);
-            let vij = v[i] - v[j];
-            arho += m[j] * vij.dot(&dwij);
-            acc -= dwij * (m[j] * (pi_rho2 + p[j] / (rho[j] * rho[j])));
-            let eta2 = 0.01 * hij * hij;
-            acc += vij * (m[j] * 4.0 * NU / (rho[i] + rho[j]) * xij.dot(&dwij) / (r2 + eta2));
-        }
+    let columns = Columns {
+        x: set.vector("x").unwrap(),
+        v: set.vector("v").unwrap(),
+        h: set.scalar("h").unwrap(),
+        m: set.scalar("m").unwrap(),
+        rho: set.scalar("rho").unwrap(),
+        p: set.scalar("p").unwrap(),
+    };
+    (0..columns.x.len()).into_par_iter().with_min_len(64).for_each(|i| {
+        let (arho, acc) = rates(&columns, domain, i, list.neighbours(i));
         // SAFETY: entry i is written by this iteration only; the columns outlive the loop.
         unsafe {
             *(arho_out as *mut f64).add(i) = arho;
@@ -112,62 +113,68 @@ fn hand_written(system: &mut System<2>) {
     });
 }
 
+/// Adds the three equations' terms of the pair (i, j) to `arho` and `acc`, one neighbour at a
+/// time; `pi_rho2` is p_i/ρ_i².
+fn add_pair(c: &Columns, domain: &Domain<2>, i: usize, j: usize, pi_rho2: f64, arho: &mut f64, acc: &mut Vector<2>) {
+    let xij = domain.min_image(c.x[i] - c.x[j]);
+    let r2 = xij.norm_squared();
+    let r = r2.sqrt();
+    let hij = 0.5 * (c.h[i] + c.h[j]);
+    let dwij = <QuinticSpline as Kernel<2>>::gradient(&QuinticSpline, &xij, r, hij);
+    let vij = c.v[i] - c.v[j];
+    *arho += c.m[j] * vij.dot(&dwij);
+    *acc -= dwij * (c.m[j] * (pi_rho2 + c.p[j] / (c.rho[j] * c.rho[j])));
+    let eta2 = 0.01 * hij * hij;
+    *acc += vij * (c.m[j] * 4.0 * NU / (c.rho[i] + c.rho[j]) * xij.dot(&dwij) / (r2 + eta2));
+}
+
+/// The same three equations written by hand: one parallel loop over destinations, locals as
+/// accumulators, each output written once.
+fn hand_written(system: &mut System<2>) {
+    by_hand(system, |c, domain, i, neighbours| {
+        let (mut arho, mut acc) = (0.0, Vector::<2>::zeros());
+        let pi_rho2 = c.p[i] / (c.rho[i] * c.rho[i]);
+        for &j in neighbours {
+            add_pair(c, domain, i, j as usize, pi_rho2, &mut arho, &mut acc);
+        }
+        (arho, acc)
+    });
+}
+
 /// [`hand_written`] four neighbours at a time: the sources' columns gathered into lanes, the
 /// pair quantities and the three terms lane-wise, the sums kept in lanes and added to the
 /// scalar sums of the last `len % 4` neighbours at the end, as a hand-vectorising engineer
 /// would write it with the runtime's lane types.
 fn hand_vectorised(system: &mut System<2>) {
-    let kernel = QuinticSpline;
-    let (particles, lists, domain) = system.split();
-    let list = lists.get(0, 0).expect("built in taylor_green");
-    let set = &mut particles.sets_mut()[0];
-    let arho_out = set.column_ptr::<ScalarKind>("arho").unwrap() as usize;
-    let acc_out = set.column_ptr::<VectorKind>("acc").unwrap() as usize;
-    let (x, v, h) = (set.vector("x").unwrap(), set.vector("v").unwrap(), set.scalar("h").unwrap());
-    let (m, rho, p) = (set.scalar("m").unwrap(), set.scalar("rho").unwrap(), set.scalar("p").unwrap());
-    (0..x.len()).into_par_iter().with_min_len(64).for_each(|i| {
+    by_hand(system, |c, domain, i, neighbours| {
         let (mut arho, mut acc) = (0.0, Vector::<2>::zeros());
         let (mut arho_lanes, mut acc_lanes) = (Lanes::splat(0.0), LaneVector::<2>::zeros());
-        let pi_rho2 = p[i] / (rho[i] * rho[i]);
-        let (xi, vi) = (LaneVector::<2>::splat(x[i]), LaneVector::<2>::splat(v[i]));
-        let (chunks, rest) = list.neighbours(i).as_chunks::<LANES>();
+        let pi_rho2 = c.p[i] / (c.rho[i] * c.rho[i]);
+        let (xi, vi) = (LaneVector::<2>::splat(c.x[i]), LaneVector::<2>::splat(c.v[i]));
+        let (chunks, rest) = neighbours.as_chunks::<LANES>();
         for chunk in chunks {
             let mut j = [0; LANES];
-            for (j, &c) in j.iter_mut().zip(chunk) {
-                *j = c as usize;
+            for (j, &n) in j.iter_mut().zip(chunk) {
+                *j = n as usize;
             }
             let scalar = |column: &[f64]| Lanes::build(|k| column[j[k]]);
             let vector = |column: &[Vector<2>]| LaneVector::<2>::build(|a, _| Lanes::build(|k| column[j[k]][a]));
-            let xij = domain.min_image_lanes(xi - vector(x));
+            let xij = domain.min_image_lanes(xi - vector(c.x));
             let r2 = xij.norm_squared();
             let r = r2.sqrt();
-            let hij = (Lanes::splat(h[i]) + scalar(h)) * 0.5;
-            let dwij = <QuinticSpline as Kernel<2>>::gradient_lanes(&kernel, &xij, r, hij, hij.recip());
-            let vij = vi - vector(v);
-            let (mj, rhoj, pj) = (scalar(m), scalar(rho), scalar(p));
+            let hij = (Lanes::splat(c.h[i]) + scalar(c.h)) * 0.5;
+            let dwij = <QuinticSpline as Kernel<2>>::gradient_lanes(&QuinticSpline, &xij, r, hij, hij.recip());
+            let vij = vi - vector(c.v);
+            let (mj, rhoj, pj) = (scalar(c.m), scalar(c.rho), scalar(c.p));
             arho_lanes += mj * vij.dot(&dwij);
             acc_lanes -= dwij * (mj * (pj / (rhoj * rhoj) + pi_rho2));
             let eta2 = hij * hij * 0.01;
-            acc_lanes += vij * (mj * 4.0 * NU / (rhoj + rho[i]) * xij.dot(&dwij) / (r2 + eta2));
+            acc_lanes += vij * (mj * 4.0 * NU / (rhoj + c.rho[i]) * xij.dot(&dwij) / (r2 + eta2));
         }
         for &j in rest {
-            let j = j as usize;
-            let xij = domain.min_image(x[i] - x[j]);
-            let r2 = xij.norm_squared();
-            let r = r2.sqrt();
-            let hij = 0.5 * (h[i] + h[j]);
-            let dwij = <QuinticSpline as Kernel<2>>::gradient(&kernel, &xij, r, hij);
-            let vij = v[i] - v[j];
-            arho += m[j] * vij.dot(&dwij);
-            acc -= dwij * (m[j] * (pi_rho2 + p[j] / (rho[j] * rho[j])));
-            let eta2 = 0.01 * hij * hij;
-            acc += vij * (m[j] * 4.0 * NU / (rho[i] + rho[j]) * xij.dot(&dwij) / (r2 + eta2));
+            add_pair(c, domain, i, j as usize, pi_rho2, &mut arho, &mut acc);
         }
-        // SAFETY: entry i is written by this iteration only; the columns outlive the loop.
-        unsafe {
-            *(arho_out as *mut f64).add(i) = arho + arho_lanes.sum();
-            *(acc_out as *mut Vector<2>).add(i) = acc + acc_lanes.sum();
-        }
+        (arho + arho_lanes.sum(), acc + acc_lanes.sum())
     });
 }
 

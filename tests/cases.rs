@@ -1,7 +1,7 @@
 //! Every case of `sph cases`, the same way: its command line, 20 pinned steps, a restart
 //! that ends bit-identical, and the same particles on 1, 2 and 4 threads.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

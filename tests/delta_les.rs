@@ -2,7 +2,7 @@
 //! delta-les`) end to end: a laminar flow they must not spoil, the refusals, restart and
 //! thread-count bit-identity, and 3D.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

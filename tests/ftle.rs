@@ -1,6 +1,6 @@
 //! End-to-end: `sph ftle` between snapshots of a short Taylor-Green run.
 
-mod common;
+use crate::common;
 
 use clap::Parser;
 use sph::cli::{Cli, Command};

@@ -2,7 +2,7 @@
 //! projection leaves of the divergence (or the density error), the Taylor–Green vortex against
 //! the exact solution, and the command line's refusals.
 
-mod common;
+use crate::common;
 
 use common::last_snapshot;
 use equations::basic::PressureGradient;

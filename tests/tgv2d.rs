@@ -1,6 +1,6 @@
 //! End-to-end: `sph run tgv2d` as the command line runs it, on small resolutions.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

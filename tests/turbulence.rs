@@ -1,17 +1,11 @@
 //! The eddy-viscosity models and k-ε from the command line: every model on every scheme,
 //! pinned numbers, the settings, and the errors; k-ε's decay, positivity and restarts in
 //! [`rans`], the regularised models in [`regularised`], the vorticity correction in
-//! [`vorticity_correction`] and remeshing in [`remeshing`] (one test program for all: each one
-//! more is a link of the whole library in CI).
+//! [`vorticity_correction`] and remeshing in [`remeshing`].
 
-mod common;
-#[path = "turbulence/rans.rs"]
 mod rans;
-#[path = "turbulence/regularised.rs"]
 mod regularised;
-#[path = "turbulence/remeshing.rs"]
 mod remeshing;
-#[path = "turbulence/vorticity_correction.rs"]
 mod vorticity_correction;
 
 use clap::Parser;

@@ -1,7 +1,7 @@
 //! What a user's crate does: an equation and a model of its own, in the library's schemes, on
 //! the library's cases, with every output and a restart, through `sph::driver::run`.
 
-mod common;
+use crate::common;
 
 use common::{last_snapshot, snapshot_at};
 use schemes::{FluidParameters, Model, SchemeName};

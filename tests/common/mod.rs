@@ -14,13 +14,11 @@ pub fn snapshots(dir: &Path) -> Vec<PathBuf> {
 }
 
 /// The final snapshot of a run directory: the one with the largest step count.
-#[allow(dead_code)] // not every test file reads only the last
 pub fn last_snapshot(dir: &Path) -> PathBuf {
     snapshots(dir).pop().unwrap()
 }
 
 /// The snapshot of a run directory at time `t` (to 1e-9).
-#[allow(dead_code)] // not every test file looks for one time
 pub fn snapshot_at(dir: &Path, t: f64) -> PathBuf {
     snapshots(dir)
         .into_iter()

@@ -3,7 +3,7 @@
 //! the settings' errors; the Langevin model's draws, the same for any thread count and after a
 //! restart, another with another seed.
 
-use crate::regularised::{final_fluid, restart_and_threads, run};
+use super::regularised::{final_fluid, restart_and_threads, run};
 
 /// k₀ = 0.01 and ε₀ = k₀/(C_ε2 − 1) = 0.0108696, so that τ = 1.
 const DECAY: &str = "--turbulence k-epsilon --initial-k 0.01 --initial-epsilon 0.010869565217391304";

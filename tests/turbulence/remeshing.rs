@@ -4,8 +4,8 @@
 //! scheme takes it, pinned numbers and the errors. The transfer itself (mass and momentum to
 //! round-off, a uniform flow exactly, third order) is tested in `sph-runtime`'s `remesh`.
 
+use super::regularised::{restart_and_threads, run, sig8};
 use crate::common::last_snapshot;
-use crate::regularised::{restart_and_threads, run, sig8};
 use sph::run::simulate_line;
 use sph_runtime::Vector;
 use sph_runtime::io::read_snapshot;

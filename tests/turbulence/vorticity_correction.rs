@@ -5,7 +5,7 @@
 
 use std::f64::consts::PI;
 
-use crate::regularised::{final_fluid, restart_and_threads, run, sig8};
+use super::regularised::{final_fluid, restart_and_threads, run, sig8};
 use schemes::{FluidParameters, VorticityCorrection, WallCondition};
 use sph::case::Case;
 use sph::cases::tgv2d::TaylorGreen2d;

@@ -22,8 +22,8 @@ parser.add_argument("--ns-per-particle-step", type=float, default=4400.0,
 parser.add_argument("--latency-us", type=float, default=2.0, help="per message (InfiniBand: 1-2; Ethernet: 20-50)")
 parser.add_argument("--bandwidth-gbs", type=float, default=10.0, help="per rank's link, GB/s (InfiniBand HDR: 10-25)")
 parser.add_argument("--memory-gbs", type=float, default=5.0, help="one core's copy bandwidth for packing, GB/s")
-parser.add_argument("--bytes", type=float, default=88.0,
-                    help="per halo particle and step (EDAC 3D: x, v, vhat, p before density; rho before rates: 11 doubles)")
+parser.add_argument("--bytes", type=float, default=96.0,
+                    help="per halo particle and step (EDAC 3D: x, p before density; V, rho, v, vhat before rates: 12 doubles)")
 parser.add_argument("--reach", type=float, default=3.2, help="support plus skin in particle spacings (quintic, h = dx: 3 + 0.2)")
 parser.add_argument("--neighbours", type=int, default=26, help="boxes a box exchanges with")
 parser.add_argument("--exchanges", type=int, default=2, help="halo exchanges per step")

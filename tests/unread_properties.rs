@@ -1,6 +1,7 @@
 //! What the library's schemes write and never read, with and without each turbulence model
 //! (a misspelt property name in a scheme or an equation would show here), and the guide's
-//! model, which writes `nu_t`, on the library's stress, which reads `nut`.
+//! model, which writes `nu_t`, on the library's stress, which reads `nut`; and what EDAC's groups
+//! read at sources, which a distributed run's halos carry.
 
 use schemes::{FluidParameters, SchemeName, Turbulence, TurbulenceModel, VorticityCorrection, WallCondition};
 use sph_runtime::integrator::IntegratorKind;
@@ -118,4 +119,22 @@ fn the_guides_model_on_the_librarys_stress_is_reported() {
         ["`nu_t` of set `fluid` is written by `VremanViscosity` (group `eddy viscosity`) and read by nothing; \
           is `nu_t` a misspelling of `nut`, which `EddyViscosityStress` reads?"]
     );
+}
+
+/// What a rank of a distributed run would receive of its halo before each of EDAC's groups:
+/// what the group reads at sources (`sph_runtime::decomposition::halo_properties`), the
+/// figures behind the scaling model of `docs/ARCHITECTURE.md`.
+#[test]
+fn edacs_halos_carry_what_its_groups_read_at_sources() {
+    let scheme = schemes::build::<3, _>(SchemeName::Edac, &parameters(), QuinticSpline, None);
+    let halos: Vec<String> = scheme
+        .stages
+        .iter()
+        .map(|stage| format!("{}: {:?}", stage.name(), sph_runtime::decomposition::halo_properties(stage.as_ref())))
+        .collect();
+    // The density group's summation is V = Σ W, no mass: x and h for the pairs, p for the
+    // average pressure. The rates read the volume and density the density group has just
+    // made, so a step exchanges twice.
+    let expected = [r#"density: ["h", "p", "x"]"#, r#"rates: ["V", "h", "m", "p", "rho", "v", "vhat", "x"]"#];
+    assert_eq!(halos, expected);
 }

@@ -9,13 +9,19 @@
 //! particle of the other ranks within a reach (the support plus the neighbour skin) of its
 //! box, the shortest image on periodic axes: what its pair sweeps read at sources.
 //!
+//! What a halo must carry is what the stage about to run reads at sources
+//! ([`halo_properties`]).
+//!
 //! Results do not depend on the order of the particles: the cuts are taken from positions
 //! sorted by coordinate, so a restart that lists them in another order decomposes the same.
 
 mod bisection;
 mod halo;
+mod halo_properties;
 #[cfg(test)]
 mod tests;
+
+pub use halo_properties::halo_properties;
 
 use crate::nnps::Domain;
 use crate::types::Vector;

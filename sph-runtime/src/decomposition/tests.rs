@@ -6,6 +6,9 @@ use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64;
 
 use super::*;
+use crate::dsl::{Group, Stage};
+use crate::equation;
+use crate::kernel::QuinticSpline;
 use crate::nnps::Domain;
 
 fn random_positions<const D: usize>(n: usize, lo: [f64; D], hi: [f64; D], seed: u64) -> Vec<Vector<D>> {
@@ -172,4 +175,46 @@ fn bad_requests_are_refused_with_what_is_allowed() {
         let error = decomposition.halos(&positions, reach).unwrap_err().to_string();
         assert!(error.contains("must be a finite distance"), "{error}");
     }
+}
+
+struct Summation;
+
+#[equation]
+impl Summation {
+    fn interact(&self, d_rho: &mut f64, s_m: f64, wij: f64) {
+        *d_rho += s_m * wij;
+    }
+}
+
+struct PressureAndViscosity;
+
+#[equation]
+impl PressureAndViscosity {
+    fn interact(&self, d_acc: &mut Vector<D>, s_m: f64, s_p: f64, vij: Vector<D>, rhoij: f64, dwij: Vector<D>) {
+        *d_acc += (vij - dwij * s_p) * (s_m / rhoij);
+    }
+}
+
+struct EquationOfState;
+
+#[equation]
+impl EquationOfState {
+    fn post_loop(&self, d_p: &mut f64, d_rho: f64) {
+        *d_p = d_rho - 1.0;
+    }
+}
+
+#[test]
+fn a_halo_carries_what_the_stage_reads_at_sources() {
+    let halo = |stage: Box<dyn Stage<2>>| halo_properties(stage.as_ref());
+    // The lists and the kernel read x and h; the sum reads m.
+    let density = Group::new("density", "fluid", &["fluid"], QuinticSpline, (Summation,));
+    assert_eq!(halo(density.boxed()), ["h", "m", "x"]);
+    // v for v_ij, rho for rho_ij, and what the ACCESS list reads; not the destination's rho
+    // that the equation of state reads after the loop.
+    let rates = Group::new("rates", "fluid", &["fluid"], QuinticSpline, (PressureAndViscosity, EquationOfState));
+    assert_eq!(halo(rates.boxed()), ["h", "m", "p", "rho", "v", "x"]);
+    // No pairs, no halo.
+    let state = Group::new("state", "fluid", &["fluid"], QuinticSpline, (EquationOfState,));
+    assert!(halo(state.boxed()).is_empty());
 }

@@ -8,23 +8,13 @@ use crate::types::Vector;
 
 impl<const D: usize> Decomposition<D> {
     /// The distance from `x` to the box of `rank`: zero inside it, otherwise to its nearest
-    /// point, through the shortest image on periodic axes.
+    /// point, through the shortest image on periodic axes (the shortest image of `x` from the
+    /// box's centre, less the box's half-widths: exact, as no box is wider than the domain).
     pub fn distance_to_region(&self, rank: usize, x: &Vector<D>) -> f64 {
-        let x = self.domain.wrap(*x);
         let Region { lo, hi } = &self.regions[rank];
-        let squared: f64 = (0..D)
-            .map(|a| {
-                let outside = |v: f64| (lo[a] - v).max(v - hi[a]).max(0.0);
-                let gap = if self.domain.is_periodic(a) {
-                    let length = self.domain.length()[a];
-                    outside(x[a]).min(outside(x[a] - length)).min(outside(x[a] + length))
-                } else {
-                    outside(x[a])
-                };
-                gap * gap
-            })
-            .sum();
-        squared.sqrt()
+        let centre = (lo + hi) * 0.5;
+        let from_centre = self.domain.min_image(x - centre);
+        Vector::<D>::from_fn(|a, _| (from_centre[a].abs() - 0.5 * (hi[a] - lo[a])).max(0.0)).norm()
     }
 
     /// The halo of every rank, by rank: the indices, in increasing order, of the particles

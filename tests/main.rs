@@ -8,6 +8,7 @@ mod bodies;
 mod cases;
 mod compile_fail;
 mod delta_les;
+mod distributed;
 mod forced_tgv2d;
 mod ftle;
 mod isph;

@@ -11,6 +11,7 @@ extern crate self as sph_runtime;
 
 pub mod analysis;
 pub mod decomposition;
+pub mod distributed;
 pub mod dsl;
 pub mod error;
 pub mod integrator;

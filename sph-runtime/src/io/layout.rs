@@ -56,7 +56,8 @@ pub(crate) const RESERVED: [&str; 3] = [TAG, PID, GID];
 
 /// PySPH's tag of a local (real) particle.
 pub(crate) const PYSPH_LOCAL: i32 = 0;
-/// PySPH's tag of a particle owned by another process (`Remote`); never written.
+/// PySPH's tag of a particle owned by another process ([`Tag::Remote`]): a halo copy, which a
+/// snapshot should not hold (a distributed run writes the owners' particles); refused on reading.
 pub(crate) const PYSPH_REMOTE: i32 = 1;
 /// PySPH's tag of a ghost particle, which is what [`Tag::Boundary`] is written as.
 pub(crate) const PYSPH_GHOST: i32 = 2;
@@ -71,6 +72,7 @@ pub(crate) fn pysph_tag(tag: Tag) -> i32 {
     match tag {
         Tag::Real => PYSPH_LOCAL,
         Tag::Boundary => PYSPH_GHOST,
+        Tag::Remote => PYSPH_REMOTE,
     }
 }
 

@@ -23,6 +23,10 @@ pub enum Tag {
     Real = 0,
     /// A boundary particle (for example a dummy or ghost wall particle).
     Boundary = 1,
+    /// A copy of a particle another process owns, in this process's halo
+    /// ([`distributed`](crate::distributed)): read at sources, never a destination of a `real`
+    /// group, refreshed by its owner before every stage.
+    Remote = 2,
 }
 
 /// Names of the properties that the runtime itself reads (neighbour search, pair quantities).
@@ -230,6 +234,15 @@ impl<const D: usize> ParticleSet<D> {
             return Err(self.wrong_kind(name, K::KIND, found));
         }
         Ok(K::column_mut(&mut self.columns[index].data).expect("kind checked").as_mut_slice())
+    }
+
+    /// Removes a property and its values.
+    pub fn remove_property(&mut self, name: &str) -> Result<()> {
+        let Some(index) = self.columns.iter().position(|c| c.name == name) else {
+            return Err(self.missing(name));
+        };
+        self.columns.remove(index);
+        Ok(())
     }
 
     /// Takes a property's storage out of the set, leaving it empty (of the same kind) until

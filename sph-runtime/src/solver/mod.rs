@@ -1,6 +1,7 @@
 //! The time loop: a scheme (stages + integrator + time-step rule) advancing a system, with
 //! checks that stop a run cleanly on NaN or on particles leaving the domain.
 
+mod exchange;
 mod health;
 mod motion;
 mod remesh;
@@ -11,6 +12,7 @@ mod time_step;
 mod timings;
 mod unread;
 
+pub use exchange::Exchange;
 pub use health::{check_finite, check_motion, first_non_finite};
 pub use motion::{Motion, PrescribedMotion, REFERENCE_POSITION, RigidMotion, smooth_start};
 pub use remesh::{
@@ -19,7 +21,7 @@ pub use remesh::{
 };
 pub use scheme::{InitialValue, Scheme};
 pub use time_step::TimeStep;
-pub use timings::{CHECKS, INTEGRATOR, NEIGHBOURS, Timings};
+pub use timings::{CHECKS, HALO, INTEGRATOR, NEIGHBOURS, Timings};
 pub use unread::{SimilarName, UnreadProperty, Writer, unread_properties};
 
 use std::time::{Duration, Instant};
@@ -39,6 +41,8 @@ pub struct Solver<const D: usize> {
     timings: Timings,
     /// The total of `timings` after the last step.
     last_total: Duration,
+    /// A distributed run's halo exchange ([`Solver::distribute`]).
+    exchange: Option<Box<dyn Exchange<D>>>,
 }
 
 impl<const D: usize> Solver<D> {
@@ -64,9 +68,24 @@ impl<const D: usize> Solver<D> {
             rates_ready,
             timings: Timings::default(),
             last_total: Duration::ZERO,
+            exchange: None,
         };
         solver.scheme.check(&mut solver.system)?;
         Ok(solver)
+    }
+
+    /// Makes the run one rank's part of a distributed run: `exchange` brings the halo up to
+    /// date before every stage, and the time step is the smallest over the ranks. The system
+    /// must hold this rank's particles ([`Partition::new`] leaves it so).
+    ///
+    /// [`Partition::new`]: crate::distributed::Partition::new
+    pub fn distribute(&mut self, exchange: Box<dyn Exchange<D>>) {
+        self.exchange = Some(exchange);
+    }
+
+    /// The distributed run's exchange, if the run is one.
+    pub fn exchange(&self) -> Option<&dyn Exchange<D>> {
+        self.exchange.as_deref()
     }
 
     /// The time.
@@ -102,9 +121,9 @@ impl<const D: usize> Solver<D> {
     /// step that starts from the rates of the previous evaluation (PEC) then takes these
     /// instead of evaluating again, so a run is the same with or without this call.
     pub fn prepare(&mut self) -> Result<()> {
-        let Solver { system, scheme, t, timings, .. } = self;
+        let Solver { system, scheme, t, timings, exchange, .. } = self;
         for stage in &mut scheme.stages {
-            run_timed(stage.as_mut(), system, *t, 0.0, timings)?;
+            run_timed(stage.as_mut(), system, *t, 0.0, timings, exchange)?;
         }
         self.rates_ready = true;
         self.last_total = self.timings.total();
@@ -114,30 +133,35 @@ impl<const D: usize> Solver<D> {
     /// One step, of at most `max_dt`; returns the step taken.
     pub fn step(&mut self, max_dt: f64) -> Result<f64> {
         let started = Instant::now();
-        let Solver { system, scheme, t, timings, .. } = self;
+        let Solver { system, scheme, t, timings, exchange, .. } = self;
         if !self.rates_ready && scheme.integrator.needs_initial_rates() {
             for stage in &mut scheme.stages {
-                run_timed(stage.as_mut(), system, *t, 0.0, timings)?;
+                run_timed(stage.as_mut(), system, *t, 0.0, timings, exchange)?;
             }
         }
         self.rates_ready = true;
-        let dt = scheme.time_step.dt(system)?.min(max_dt);
+        let mut dt = scheme.time_step.dt(system)?.min(max_dt);
+        if let Some(exchange) = exchange {
+            dt = exchange.agree_on_step(dt)?;
+        }
         let (stages, integrator) = (&mut scheme.stages, &scheme.integrator);
         let step = self.count + 1;
         let mut evaluate = |system: &mut System<D>, t: f64| -> Result<()> {
             for stage in stages.iter_mut() {
                 // A stage that fails on a non-finite value an integrator stage made (a NaN
                 // position cannot be binned) is reported as that value, with the step.
-                run_timed(stage.as_mut(), system, t, dt, timings).map_err(|e| match check_finite(system, step, t) {
-                    Err(non_finite) => non_finite,
-                    Ok(()) => e,
+                run_timed(stage.as_mut(), system, t, dt, timings, exchange).map_err(|e| {
+                    match check_finite(system, step, t) {
+                        Err(non_finite) => non_finite,
+                        Ok(()) => e,
+                    }
                 })?;
             }
             Ok(())
         };
         integrator.step(system, *t, dt, &mut evaluate)?;
         for stage in &mut scheme.post_step {
-            run_timed(stage.as_mut(), system, *t + dt, dt, timings)?;
+            run_timed(stage.as_mut(), system, *t + dt, dt, timings, exchange)?;
         }
         // What the stages and the search did not take is the integrator's.
         let integrated = started.elapsed();
@@ -157,14 +181,21 @@ impl<const D: usize> Solver<D> {
     }
 }
 
-/// Runs a stage, booking its own time and the neighbour search it triggered apart.
+/// Runs a stage (after a distributed run's halo exchange), booking its own time, the
+/// exchange's and the neighbour search it triggered apart.
 fn run_timed<const D: usize>(
     stage: &mut dyn Stage<D>,
     system: &mut System<D>,
     t: f64,
     dt: f64,
     timings: &mut Timings,
+    exchange: &mut Option<Box<dyn Exchange<D>>>,
 ) -> Result<()> {
+    if let Some(exchange) = exchange {
+        let started = Instant::now();
+        exchange.before_stage(system, stage)?;
+        timings.add(HALO, started.elapsed());
+    }
     let started = Instant::now();
     let done = stage.run(system, t, dt);
     let spent = started.elapsed();

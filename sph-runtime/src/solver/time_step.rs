@@ -2,7 +2,7 @@
 
 use crate::dsl::System;
 use crate::error::{Result, SphError};
-use crate::particles::names;
+use crate::particles::{Tag, names};
 
 /// The acceleration the force limit reads.
 const FORCE_RATE: &str = "acc";
@@ -46,7 +46,8 @@ impl TimeStep {
         reads
     }
 
-    /// The step for the system as it is now.
+    /// The step for the system as it is now, over the particles of this run (not the halo
+    /// copies of a distributed run's other ranks: their rates are not computed here).
     pub fn dt<const D: usize>(&self, system: &System<D>) -> Result<f64> {
         let (sets, c0, nu, cfl, viscous, force) = match self {
             TimeStep::Fixed(dt) => return positive(*dt),
@@ -57,7 +58,8 @@ impl TimeStep {
             let set = system.particles().get(name)?;
             let h = set.scalar(names::SMOOTHING_LENGTH)?;
             let v = set.vector(names::VELOCITY)?;
-            for (h, v) in h.iter().zip(v) {
+            let own = set.tags().iter().map(|&tag| tag != Tag::Remote);
+            for ((h, v), _) in h.iter().zip(v).zip(own.clone()).filter(|(_, own)| *own) {
                 dt = dt.min(cfl * h / (c0 + v.norm()));
                 if nu > 0.0 {
                     dt = dt.min(viscous * h * h / nu);
@@ -65,7 +67,7 @@ impl TimeStep {
             }
             if force > 0.0 {
                 let acc = set.vector(FORCE_RATE)?;
-                for (h, a) in h.iter().zip(acc) {
+                for ((h, a), _) in h.iter().zip(acc).zip(own).filter(|(_, own)| *own) {
                     let a = a.norm();
                     if a > 0.0 {
                         dt = dt.min(force * (h / a).sqrt());

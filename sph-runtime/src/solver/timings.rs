@@ -13,6 +13,9 @@ pub struct Timings {
 pub const NEIGHBOURS: &str = "neighbour search";
 /// The part that holds the integrator's updates of the variables.
 pub const INTEGRATOR: &str = "integrator";
+/// The part that holds a distributed run's halo exchanges and migrations (waiting for the
+/// other ranks included).
+pub const HALO: &str = "halo exchange";
 /// The part that holds the checks for non-finite values and run-away particles.
 pub const CHECKS: &str = "checks";
 

@@ -2,11 +2,26 @@
 # Both first make sure the system libraries are there (HDF5 through pkg-config).
 
 SYSTEM_PACKAGES := libhdf5-dev pkg-config
+# Only for the `mpi` feature (runs over several processes): Open MPI, and libclang for the
+# bindings the `mpi` crate generates.
+MPI_PACKAGES := libopenmpi-dev openmpi-bin libclang-dev
 
-.PHONY: setup demo test
+.PHONY: setup setup-mpi demo test mpi test-mpi
 
 setup:
 	@bash scripts/setup.sh $(SYSTEM_PACKAGES)
+
+setup-mpi:
+	@bash scripts/setup.sh $(SYSTEM_PACKAGES) $(MPI_PACKAGES)
+
+# `sph` that runs over several processes: `mpirun -n 2 target/release/sph run tgv3d --nx 32 --threads 1`.
+mpi: setup-mpi
+	cargo build --release --features mpi
+
+# Runs under mpirun against one process (scripts/mpi_check.sh), in the tests' profile; CI runs
+# it after `make test`.
+test-mpi: setup-mpi
+	PROFILE=ci bash scripts/mpi_check.sh
 
 # The 2D Taylor-Green vortex with EDAC at PySPH's settings: snapshots (HDF5 + XDMF),
 # diagnostics.csv, summary.json and tgv2d.png in out/tgv2d (a second `make demo` replaces

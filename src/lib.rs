@@ -8,6 +8,7 @@ pub mod cli;
 pub mod driver;
 pub mod ftle;
 pub mod plot;
+pub mod ranks;
 pub mod run;
 pub mod snapshots;
 pub mod spectrum;

@@ -6,6 +6,13 @@ use sph::{cli, ftle, run, spectrum, study};
 
 fn main() {
     let cli = cli::Cli::parse();
+    // Held to the end: dropping it finalises MPI. A failure exits without finalising, so that
+    // `mpirun` ends the other ranks rather than wait for this one.
+    #[cfg(feature = "mpi")]
+    let _mpi = sph::ranks::initialize().unwrap_or_else(|message| {
+        eprintln!("error: {message}");
+        std::process::exit(1)
+    });
     let result = match cli.command {
         cli::Command::Run(command) => run::run(&command.args),
         cli::Command::Cases => {

@@ -53,7 +53,7 @@ where
             solver.step(f64::INFINITY).unwrap();
         }
         match solver.exchange() {
-            Some(exchange) => exchange.gather(&solver.system).unwrap().map(|p| p.get("fluid").unwrap().clone()),
+            Some(exchange) => exchange.gather(&solver.system).unwrap().get("fluid").unwrap().clone(),
             None => {
                 let mut fluid = solver.system.particles().get("fluid").unwrap().clone();
                 let gid = fluid.scalar(GLOBAL_INDEX).unwrap().to_vec();
@@ -61,19 +61,21 @@ where
                 order.sort_by(|&a, &b| gid[a].total_cmp(&gid[b]));
                 fluid.permute(&order).unwrap();
                 fluid.remove_property(GLOBAL_INDEX).unwrap();
-                Some(fluid)
+                fluid
             }
         }
     };
     if ranks == 0 {
-        return run(None).unwrap();
+        return run(None);
     }
     thread::scope(|scope| {
         let handles: Vec<_> = InProcess::ranks(ranks)
             .into_iter()
             .map(|c| scope.spawn(move || run(Some(Box::new(c) as Box<dyn Communicator>))))
             .collect();
-        handles.into_iter().map(|h| h.join().unwrap()).next().flatten().unwrap()
+        let fluids: Vec<ParticleSet<D>> = handles.into_iter().map(|h| h.join().unwrap()).collect();
+        assert!(fluids.iter().all(|f| f == &fluids[0]), "the ranks gathered different particles");
+        fluids.into_iter().next().unwrap()
     })
 }
 

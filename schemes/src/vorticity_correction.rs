@@ -157,6 +157,10 @@ impl<const D: usize> CurlOfStreamFunction<D> {
 }
 
 impl<const D: usize> Stage<D> for CurlOfStreamFunction<D> {
+    fn whole_field_because(&self) -> Option<String> {
+        Some("its stream function is solved over the whole field at once".into())
+    }
+
     fn name(&self) -> &str {
         "vorticity correction"
     }

@@ -20,6 +20,7 @@
 //! ```
 
 pub mod directory;
+mod distribute;
 pub mod domain;
 pub mod memory;
 mod output;
@@ -27,7 +28,7 @@ mod progress;
 mod summary;
 mod watch;
 
-pub use summary::{IterationCount, PartTime, ScalarGroup, Summary};
+pub use summary::{HaloReport, IterationCount, PartTime, ScalarGroup, Summary};
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -43,6 +44,7 @@ use sph_runtime::solver::{PrescribedMotion, Scheme, Solver, TimeStep};
 use sph_runtime::{KernelKind, ParticleSet};
 
 use crate::case::{Case, Finished, Fluid, History};
+use distribute::{Whole, any_rank, distribute};
 use output::Output;
 use progress::Progress;
 use watch::Watch;
@@ -218,6 +220,21 @@ pub fn run<const D: usize, C: Case<D> + ?Sized>(
     settings: &Settings,
     build: impl FnOnce(&FluidParameters) -> Scheme<D>,
 ) -> Result<Outcome, String> {
+    if let Some(size) = crate::ranks::started_without_transport() {
+        return Err(format!(
+            "this process is one of {size} that mpirun started, but this sph was built without MPI, so each would \
+             run the whole case alone: build it with `cargo build --release --features mpi` (the README's third \
+             command)"
+        ));
+    }
+    // Of a run over several processes, the first writes the files and shows the progress.
+    let quiet_rank;
+    let settings = if crate::ranks::is_lead() {
+        settings
+    } else {
+        quiet_rank = Settings { out: None, quiet: true, ..settings.clone() };
+        &quiet_rank
+    };
     // A run that fails before writing anything leaves no directory it made.
     let made = settings.out.as_deref().and_then(directory::first_missing);
     let outcome = run_in(case, settings, build);
@@ -304,6 +321,9 @@ fn run_in<const D: usize, C: Case<D> + ?Sized>(
         Solver::new(system, scheme)
     }
     .map_err(err)?;
+    if let Some(world) = crate::ranks::world() {
+        distribute(case, &fluid, &mut solver, world, settings.skin * fluid.h)?;
+    }
 
     let stop = Arc::new(AtomicBool::new(false));
     {
@@ -319,7 +339,7 @@ fn run_in<const D: usize, C: Case<D> + ?Sized>(
             solver.time()
         ));
     }
-    let mut watch = Watch::new(&fluid, &solver.system, moving_bodies, density_integrated);
+    let mut watch = Watch::new(&fluid, &*Whole::of(&solver).map_err(err)?, moving_bodies, density_integrated);
     // A restart is watched against the start of its run.
     if let Some(first) = history.rows().first() {
         watch.started_with(first[1]);
@@ -333,9 +353,9 @@ fn run_in<const D: usize, C: Case<D> + ?Sized>(
     let mut stations: Vec<f64> = case.times().into_iter().filter(|t| t.is_finite() && *t > 0.0 && *t < tf).collect();
     stations.sort_by(f64::total_cmp);
     let eps = 1e-9 * tf;
-    let mut measure = |solver: &Solver<D>, history: &mut History| -> Result<(), String> {
-        let row = diagnostics(case, &solver.system, &fluid.set, solver.time()).map_err(err)?;
-        for warning in watch.look(&solver.system, &fluid.set, row[0], solver.count(), solver.time()) {
+    let mut measure = |system: &System<D>, solver: &Solver<D>, history: &mut History| -> Result<(), String> {
+        let row = diagnostics(case, system, &fluid.set, solver.time()).map_err(err)?;
+        for warning in watch.look(system, &fluid.set, row[0], solver.count(), solver.time()) {
             eprintln!("warning: {warning}");
             warnings.push(warning);
         }
@@ -345,8 +365,9 @@ fn run_in<const D: usize, C: Case<D> + ?Sized>(
     if settings.restart.is_none() {
         // The rates and the walls' state at t = 0, for the first output.
         solver.prepare().map_err(err)?;
-        measure(&solver, &mut history)?;
-        output.write(&solver, &history)?;
+        let whole = Whole::of(&solver).map_err(err)?;
+        measure(&whole, &solver, &mut history)?;
+        output.write(&whole, &solver, &history)?;
     }
     let progress = Progress::new(tf, solver.time(), settings.quiet);
     let started = Instant::now();
@@ -361,6 +382,10 @@ fn run_in<const D: usize, C: Case<D> + ?Sized>(
         let station = stations.iter().copied().find(|&s| s > solver.time() + eps && s < regular - eps);
         let next = station.unwrap_or(regular);
         if let Err(e) = solver.step(next - solver.time()) {
+            if let Some(exchange) = solver.exchange() {
+                // The other ranks wait in the next exchange: the process ends, and mpirun with it.
+                return Err(format!("rank {}: {e}", exchange.rank()));
+            }
             let last = output.last_snapshot().map(|f| format!("; the last good snapshot is {f}")).unwrap_or_default();
             failure = Some(format!("{e}{last}"));
             stopped_early = true;
@@ -369,13 +394,17 @@ fn run_in<const D: usize, C: Case<D> + ?Sized>(
         progress.update(solver.time(), solver.count());
         let at_row = (solver.time() - next).abs() <= eps;
         let at_output = at_row && station.is_none() && row.is_multiple_of(settings.rows_per_output);
-        let interrupted =
-            stop.load(Ordering::SeqCst) || settings.max_steps.is_some_and(|m| solver.count() - first_step >= m);
+        let interrupted = any_rank(
+            &solver,
+            stop.load(Ordering::SeqCst) || settings.max_steps.is_some_and(|m| solver.count() - first_step >= m),
+        )
+        .map_err(err)?;
         if at_row || interrupted {
             let writing = Instant::now();
-            measure(&solver, &mut history)?;
+            let whole = Whole::of(&solver).map_err(err)?;
+            measure(&whole, &solver, &mut history)?;
             if at_output || interrupted {
-                output.write(&solver, &history)?;
+                output.write(&whole, &solver, &history)?;
                 progress.line(&history, solver.count());
             } else {
                 output.write_history(&history)?;
@@ -394,8 +423,8 @@ fn run_in<const D: usize, C: Case<D> + ?Sized>(
         return Err(failure.unwrap_or_else(|| "no output was written".into()));
     }
     let title = settings.title.clone().unwrap_or_else(|| scheme_name.clone());
-    let finished =
-        Finished { system: &solver.system, history: &history, t: solver.time(), scheme: &title, dir: output.dir() };
+    let whole = Whole::of(&solver).map_err(err)?;
+    let finished = Finished { system: &whole, history: &history, t: solver.time(), scheme: &title, dir: output.dir() };
     // A failed run's particles are not a result to compare: its summary has the last good row.
     let compared = if failure.is_none() { case.report(&finished)? } else { Vec::new() };
     let last = history.rows().last().expect("not empty");
@@ -429,7 +458,7 @@ fn run_in<const D: usize, C: Case<D> + ?Sized>(
         kernel: settings.kernel.to_string(),
         integrator: settings.integrator.to_string(),
         parameters: case.parameters().iter().map(|(name, value)| (name.to_string(), value.clone())).collect(),
-        particles: solver.system.particles().sets().iter().map(ParticleSet::len).sum(),
+        particles: whole.particles().sets().iter().map(ParticleSet::len).sum(),
         bytes_per_particle: memory.bytes_per_particle,
         steps: solver.count(),
         t_final: solver.time(),
@@ -457,6 +486,21 @@ fn run_in<const D: usize, C: Case<D> + ?Sized>(
             .collect(),
         iterations,
         scalar_groups,
+        halo: solver.exchange().map(|exchange| {
+            let traffic = exchange.traffic();
+            let fluid = solver.system.particles().sets().iter();
+            let halo_particles = fluid.flat_map(ParticleSet::tags).filter(|&&t| t == sph_runtime::Tag::Remote).count();
+            HaloReport {
+                ranks: exchange.ranks(),
+                owned: solver.system.particles().sets().iter().map(ParticleSet::len).sum::<usize>() - halo_particles,
+                halo_particles,
+                exchanges: traffic.exchanges,
+                bytes_sent_per_step: 8.0 * traffic.values_sent as f64 / steps.max(1) as f64,
+                replans: traffic.replans,
+                migrated: traffic.migrated,
+                rebalances: traffic.rebalances,
+            }
+        }),
     };
     if let Some(dir) = output.dir() {
         fs::write(dir.join("summary.json"), summary.to_json() + "\n")

@@ -4,6 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
+use sph_runtime::dsl::System;
 use sph_runtime::io::{
     SolverInfo, XdmfSnapshot, snapshot_file_name, write_snapshot_of_run, write_xdmf, write_xdmf_series,
 };
@@ -61,16 +62,26 @@ impl Output {
         self.last.as_deref()
     }
 
-    /// A snapshot of the solver now, its XDMF file, the series and the diagnostics so far; a
+    /// A snapshot of the solver now (of `whole`, its particles as one process holds them), its XDMF file, the series and the diagnostics so far; a
     /// failure (a full disk) names the last good snapshot.
-    pub fn write<const D: usize>(&mut self, solver: &Solver<D>, history: &History) -> Result<(), String> {
-        self.write_files(solver, history).map_err(|e| match &self.last {
+    pub fn write<const D: usize>(
+        &mut self,
+        whole: &System<D>,
+        solver: &Solver<D>,
+        history: &History,
+    ) -> Result<(), String> {
+        self.write_files(whole, solver, history).map_err(|e| match &self.last {
             Some(last) => format!("{e}; the last good snapshot is {last}"),
             None => format!("{e}; no snapshot was written"),
         })
     }
 
-    fn write_files<const D: usize>(&mut self, solver: &Solver<D>, history: &History) -> Result<(), String> {
+    fn write_files<const D: usize>(
+        &mut self,
+        whole: &System<D>,
+        solver: &Solver<D>,
+        history: &History,
+    ) -> Result<(), String> {
         let Some(dir) = &self.dir else { return Ok(()) };
         let err = |e: sph_runtime::SphError| e.to_string();
         let info = SolverInfo {
@@ -79,7 +90,7 @@ impl Output {
             count: solver.count(),
             rebuilds: self.rebuilds(solver.system.rebuilds()),
         };
-        let particles = solver.system.particles();
+        let particles = whole.particles();
         let name = snapshot_file_name(&self.name, info.count);
         let file = dir.join(&name);
         write_snapshot_of_run(&file, particles, &info, &self.record).map_err(err)?;

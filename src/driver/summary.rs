@@ -62,6 +62,31 @@ pub struct Summary {
     /// The groups whose pair loops run one neighbour at a time, with the equations that keep
     /// them so (see `sph_runtime::lanes`); written only when there are some.
     pub scalar_groups: Vec<ScalarGroup>,
+    /// A run over several processes: its ranks and what the first rank's halo cost; written
+    /// only for such a run.
+    pub halo: Option<HaloReport>,
+}
+
+/// What a run over several processes spent on its halo, as the first rank saw it (its time is
+/// the `halo exchange` part of `seconds_by_part`).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct HaloReport {
+    /// The processes of the run.
+    pub ranks: usize,
+    /// The particles the first rank owned at the end.
+    pub owned: usize,
+    /// Its halo copies of the others' at the end.
+    pub halo_particles: usize,
+    /// Halo exchanges (one before every stage that sweeps pairs).
+    pub exchanges: u64,
+    /// Bytes the first rank sent to the others in halo exchanges, per step.
+    pub bytes_sent_per_step: f64,
+    /// Times the halos were made afresh (particles migrating), the first included.
+    pub replans: u64,
+    /// Particles the first rank sent to a new owner.
+    pub migrated: u64,
+    /// Times the domain was cut afresh after the first.
+    pub rebalances: u64,
 }
 
 /// A group whose pair loop has no lane form.
@@ -205,6 +230,9 @@ impl serde::Serialize for Summary {
         }
         if !self.scalar_groups.is_empty() {
             map.serialize_entry("scalar_groups", &self.scalar_groups)?;
+        }
+        if let Some(halo) = &self.halo {
+            map.serialize_entry("halo", halo)?;
         }
         map.end()
     }

@@ -513,6 +513,8 @@ pub fn run(args: &[String]) -> Result<(), String> {
             .install(|| simulate(&request))?,
         None => simulate(&request)?,
     };
-    println!("{}", outcome.summary.to_json());
+    if crate::ranks::is_lead() {
+        println!("{}", outcome.summary.to_json());
+    }
     Ok(())
 }

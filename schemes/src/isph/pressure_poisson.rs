@@ -312,6 +312,10 @@ impl<K> PressurePoisson<K> {
 }
 
 impl<const D: usize, K: Kernel<D>> Stage<D> for PressurePoisson<K> {
+    fn whole_field_because(&self) -> Option<String> {
+        Some("it solves one linear system for the pressure of every particle".into())
+    }
+
     fn name(&self) -> &str {
         "pressure"
     }

@@ -137,16 +137,6 @@ impl<const D: usize> Partition<D> {
         Ok(partition)
     }
 
-    /// This rank.
-    pub fn rank(&self) -> usize {
-        self.communicator.rank()
-    }
-
-    /// The number of ranks.
-    pub fn ranks(&self) -> usize {
-        self.communicator.size()
-    }
-
     /// The communicator, for the run's own reductions (its diagnostics).
     pub fn communicator(&self) -> &dyn Communicator {
         self.communicator.as_ref()
@@ -157,10 +147,11 @@ impl<const D: usize> Partition<D> {
         &self.decomposition
     }
 
-    /// Every rank's own particles together, on rank 0 (`None` on the others), each set in the
-    /// order of [`GLOBAL_INDEX`] and without the partition's own properties: the sets as a run
-    /// on one rank holds them, for a snapshot. Every rank calls this together.
-    pub fn gather(&self, system: &System<D>) -> Result<Option<Particles<D>>> {
+    /// Every rank's own particles together, on every rank, each set in the order of
+    /// [`GLOBAL_INDEX`] and without the partition's own properties: the sets as a run on one
+    /// rank holds them, for a snapshot and the diagnostics (which every rank then computes
+    /// alike, rather than wait for the first rank to). Every rank calls this together.
+    pub fn gather(&self, system: &System<D>) -> Result<Particles<D>> {
         let mut message = Vec::new();
         for set in system.particles().sets() {
             let rows = owned_rows(set);
@@ -168,12 +159,7 @@ impl<const D: usize> Partition<D> {
             pack_tags(set, &rows, &mut message);
             pack(set, &property_names(set), &rows, &mut message)?;
         }
-        let mut outgoing = vec![Vec::new(); self.ranks()];
-        outgoing[0] = message;
-        let incoming = self.communicator.exchange(outgoing)?;
-        if self.rank() != 0 {
-            return Ok(None);
-        }
+        let incoming = self.communicator.all_gather(&message)?;
         let mut gathered = Particles::new();
         for set in system.particles().sets() {
             let mut whole = set.clone();
@@ -193,7 +179,7 @@ impl<const D: usize> Partition<D> {
             whole.remove_property(GLOBAL_INDEX)?;
             whole.remove_property(PLANNED_POSITION)?;
         }
-        Ok(Some(gathered))
+        Ok(gathered)
     }
 
     /// True when some particle of some rank has moved by half the skin since the halos were
@@ -216,7 +202,7 @@ impl<const D: usize> Partition<D> {
     /// new halo, every property of it.
     fn replan(&mut self, system: &mut System<D>) -> Result<()> {
         self.traffic.replans += 1;
-        let (rank, ranks) = (self.rank(), self.ranks());
+        let (rank, ranks) = (self.communicator.rank(), self.communicator.size());
         for set in system.particles_mut().sets_mut() {
             let halo: Vec<usize> = (0..set.len()).filter(|&i| set.tags()[i] == Tag::Remote).collect();
             set.remove_particles(&halo)?;
@@ -305,7 +291,7 @@ impl<const D: usize> Partition<D> {
             .iter()
             .flat_map(|rank| rank.chunks_exact(D).map(Vector::from_column_slice).collect::<Vec<_>>())
             .collect();
-        self.decomposition = Decomposition::bisect(system.domain(), &all, self.ranks())?;
+        self.decomposition = Decomposition::bisect(system.domain(), &all, self.communicator.size())?;
         self.traffic.rebalances += 1;
         Ok(())
     }
@@ -346,12 +332,12 @@ impl<const D: usize> Exchange<D> for Partition<D> {
             self.resolve(system)?;
             let sources = stage.sources().iter().map(|s| system.set_index(s)).collect::<Result<Vec<_>>>()?;
             let sets = system.particles().sets();
-            let mut outgoing = vec![Vec::new(); self.ranks()];
+            let mut outgoing = vec![Vec::new(); self.communicator.size()];
             for (to, message) in outgoing.iter_mut().enumerate() {
                 for &s in &sources {
                     pack(&sets[s], &properties, &self.plans[s].send_rows[to], message)?;
                 }
-                if to != self.rank() {
+                if to != self.communicator.rank() {
                     self.traffic.values_sent += message.len() as u64;
                 }
             }
@@ -377,8 +363,16 @@ impl<const D: usize> Exchange<D> for Partition<D> {
         communicator::sum(self.communicator.as_ref(), values)
     }
 
-    fn gather(&self, system: &System<D>) -> Result<Option<Particles<D>>> {
+    fn gather(&self, system: &System<D>) -> Result<Particles<D>> {
         Partition::gather(self, system)
+    }
+
+    fn rank(&self) -> usize {
+        self.communicator.rank()
+    }
+
+    fn ranks(&self) -> usize {
+        self.communicator.size()
     }
 
     fn traffic(&self) -> Traffic {

@@ -122,7 +122,7 @@ fn stir(system: &mut System<2>, step: f64, seed: u64) {
 
 /// The density of every particle by global index, after a sweep and after `moves` stirs and
 /// sweeps; on ranks, gathered.
-fn densities(system: &mut System<2>, partition: Option<&mut Partition<2>>, moves: u64) -> Option<Vec<f64>> {
+fn densities(system: &mut System<2>, partition: Option<&mut Partition<2>>, moves: u64) -> Vec<f64> {
     let mut group = Group::new("density", "fluid", &["fluid"], QuinticSpline, (Summation,));
     let mut partition = partition;
     for k in 0..=moves {
@@ -135,15 +135,15 @@ fn densities(system: &mut System<2>, partition: Option<&mut Partition<2>>, moves
         group.run(system, 0.0, 0.0).unwrap();
     }
     if let Some(partition) = partition {
-        let gathered = partition.gather(system).unwrap()?;
-        return Some(gathered.get("fluid").unwrap().scalar("rho").unwrap().to_vec());
+        let gathered = partition.gather(system).unwrap();
+        return gathered.get("fluid").unwrap().scalar("rho").unwrap().to_vec();
     }
     let fluid = system.particles().get("fluid").unwrap();
     let mut rho = vec![0.0; N];
     for (g, r) in fluid.scalar(GLOBAL_INDEX).unwrap().iter().zip(fluid.scalar("rho").unwrap()) {
         rho[*g as usize] = *r;
     }
-    Some(rho)
+    rho
 }
 
 #[test]
@@ -154,7 +154,11 @@ fn a_rank_holds_its_box_and_exactly_the_others_particles_within_reach() {
     let sets = on_ranks(3, |c| {
         let mut system = system(7);
         let partition = Partition::new(Box::new(c), &mut system, SKIN).unwrap();
-        (partition.decomposition().clone(), partition.rank(), system.particles().get("fluid").unwrap().clone())
+        (
+            partition.decomposition().clone(),
+            Exchange::rank(&partition),
+            system.particles().get("fluid").unwrap().clone(),
+        )
     });
     let mut owned_total = 0;
     for (decomposition, rank, fluid) in &sets {
@@ -186,7 +190,7 @@ fn a_rank_holds_its_box_and_exactly_the_others_particles_within_reach() {
 #[test]
 fn a_sweep_over_ranks_is_the_one_rank_sweep_also_after_particles_migrate() {
     let moves = 6;
-    let one = densities(&mut system(3), None, moves).unwrap();
+    let one = densities(&mut system(3), None, moves);
     for ranks in [1, 2, 3] {
         let results = on_ranks(ranks, |c| {
             let mut system = system(3);
@@ -194,7 +198,8 @@ fn a_sweep_over_ranks_is_the_one_rank_sweep_also_after_particles_migrate() {
             let rho = densities(&mut system, Some(&mut partition), moves);
             (rho, partition.traffic())
         });
-        let rho = results[0].0.as_ref().unwrap();
+        let rho = &results[0].0;
+        assert!(results.iter().all(|r| &r.0 == rho), "the ranks gathered different densities");
         assert_eq!(rho.len(), N);
         let worst = rho.iter().zip(&one).map(|(a, b)| (a - b).abs() / b).fold(0.0, f64::max);
         assert!(worst < 1e-13, "{ranks} ranks: relative difference {worst:e}");

@@ -573,6 +573,11 @@ impl<const D: usize, K: Kernel<D>, E: EquationList<D> + 'static> Stage<D> for Gr
         self.options.iterate.map(|_| self.iterations)
     }
 
+    fn whole_field_because(&self) -> Option<String> {
+        (self.options.iterate.is_some() && E::PHASES.contains(Phases::INTERACT))
+            .then(|| "it sweeps its pairs several times in one stage, with no halo exchange between sweeps".into())
+    }
+
     fn scalar_because(&self) -> Option<String> {
         if !E::PHASES.contains(Phases::INTERACT) || self.vectorised() {
             return None;

@@ -29,6 +29,12 @@ pub trait Stage<const D: usize>: Send {
     fn scalar_because(&self) -> Option<String> {
         None
     }
+    /// Why the stage cannot run on one rank's share of the particles of a distributed run (it
+    /// needs the whole field at once: a remeshing, an FFT, a global solve), or `None` when it
+    /// can: a group, whose pair sweep reads the halo the ranks exchange before it.
+    fn whole_field_because(&self) -> Option<String> {
+        None
+    }
 }
 
 /// The sweeps of an iterated group (`.iterate(min, max)`) since it was built (a restarted run

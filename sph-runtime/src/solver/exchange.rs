@@ -20,9 +20,15 @@ pub trait Exchange<const D: usize>: Send {
     /// Every rank's sums of `values`, added in the order of the ranks (a diagnostic's total).
     fn sum(&self, values: &[f64]) -> Result<Vec<f64>>;
 
-    /// Every rank's own particles together on the first rank, as a run on one rank holds them
-    /// (`None` on the other ranks): what a snapshot writes.
-    fn gather(&self, system: &System<D>) -> Result<Option<Particles<D>>>;
+    /// Every rank's own particles together, on every rank, as a run on one rank holds them:
+    /// what a snapshot writes and the diagnostics read.
+    fn gather(&self, system: &System<D>) -> Result<Particles<D>>;
+
+    /// This rank (the first, 0, writes the run's files).
+    fn rank(&self) -> usize;
+
+    /// The number of ranks.
+    fn ranks(&self) -> usize;
 
     /// What the halo has cost this rank so far.
     fn traffic(&self) -> Traffic;

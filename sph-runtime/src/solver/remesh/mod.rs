@@ -127,6 +127,10 @@ impl<const D: usize> Remesh<D> {
 }
 
 impl<const D: usize> Stage<D> for Remesh<D> {
+    fn whole_field_because(&self) -> Option<String> {
+        Some("it replaces the particles by a lattice of the whole box".into())
+    }
+
     fn name(&self) -> &str {
         &self.name
     }

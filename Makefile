@@ -18,8 +18,8 @@ setup-mpi:
 mpi: setup-mpi
 	cargo build --release --features mpi
 
-# Runs under mpirun against one process (scripts/mpi_check.sh), in the tests' profile; CI runs
-# it after `make test`.
+# Runs under mpirun against one process (scripts/mpi_check.sh), in the tests' profile (not in
+# CI yet: see .ci/run).
 test-mpi: setup-mpi
 	PROFILE=ci bash scripts/mpi_check.sh
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 21's runs under mpirun (`make test-mpi`; CI runs it): tgv2d and tgv3d on 2 and 3
+# Issue 21's runs under mpirun (`make test-mpi`): tgv2d and tgv3d on 2 and 3
 # processes of one thread against one process, every diagnostics row and result within
 # round-off; a run on 2 processes twice, identical; and a restart on 3 processes of a run on 2.
 # Skipped, with a message, where Open MPI is not installed (`make setup-mpi` installs it).

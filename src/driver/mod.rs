@@ -49,11 +49,6 @@ use output::Output;
 use progress::Progress;
 use watch::Watch;
 
-/// The least skin of a distributed run's halo, as a fraction of h: its halos are made afresh
-/// (every property of every particle copied) once some particle has moved by half of it, so it
-/// is wider than the neighbour lists' (0.2 h by default), at the price of a wider halo.
-const HALO_SKIN: f64 = 0.6;
-
 /// The most diagnostics rows a run writes (each row is a line of `diagnostics.csv`).
 pub const MAX_ROWS: u64 = 10_000_000;
 
@@ -327,7 +322,7 @@ fn run_in<const D: usize, C: Case<D> + ?Sized>(
     }
     .map_err(err)?;
     if let Some(world) = crate::ranks::world() {
-        distribute(case, &fluid, &mut solver, world, (settings.skin * fluid.h).max(HALO_SKIN * fluid.h))?;
+        distribute(case, &fluid, &mut solver, world, settings.skin * fluid.h)?;
     }
 
     let stop = Arc::new(AtomicBool::new(false));

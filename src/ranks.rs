@@ -52,7 +52,7 @@ mod mpi_world {
     use mpi::topology::SimpleCommunicator;
     use mpi::traits::{Communicator as _, CommunicatorCollectives};
     use mpi::{Count, Threading};
-    use sph_runtime::distributed::Communicator;
+    use sph_runtime::distributed::{Communicator, one_a_rank};
     use sph_runtime::{Result, SphError};
 
     /// Starts MPI: the universe it returns finalises MPI when dropped, so `main` holds it to the
@@ -125,12 +125,7 @@ mod mpi_world {
         }
 
         fn exchange(&self, outgoing: Vec<Vec<f64>>) -> Result<Vec<Vec<f64>>> {
-            if outgoing.len() != self.size() {
-                return Err(SphError::BadSetting {
-                    what: "a message exchange between ranks".into(),
-                    reason: format!("{} messages for {} ranks: there must be one a rank", outgoing.len(), self.size()),
-                });
-            }
+            one_a_rank(&outgoing, self.size())?;
             let send_counts = counts(outgoing.iter().map(Vec::len))?;
             let mut receive_counts = vec![0 as Count; self.size()];
             self.0.all_to_all_into(&send_counts[..], &mut receive_counts[..]);

@@ -8,6 +8,9 @@ use sph_runtime::distributed::{Communicator, Partition};
 use sph_runtime::dsl::System;
 use sph_runtime::solver::Solver;
 
+use sph_runtime::{ParticleSet, Tag};
+
+use super::HaloReport;
 use crate::case::{Case, Fluid};
 
 /// Makes `solver` rank `world.rank()`'s part of a run over `world`: the case and the scheme
@@ -82,4 +85,23 @@ pub fn any_rank<const D: usize>(solver: &Solver<D>, yes: bool) -> sph_runtime::R
         None => Ok(yes),
         Some(exchange) => Ok(exchange.sum(&[f64::from(u8::from(yes))])?[0] > 0.0),
     }
+}
+
+/// What the first rank's halo cost over `steps` steps, for the summary; `None` for a run of one
+/// process.
+pub fn halo_report<const D: usize>(solver: &Solver<D>, steps: u64) -> Option<HaloReport> {
+    let exchange = solver.exchange()?;
+    let traffic = exchange.traffic();
+    let sets = solver.system.particles().sets();
+    let halo_particles = sets.iter().flat_map(ParticleSet::tags).filter(|&&t| t == Tag::Remote).count();
+    Some(HaloReport {
+        ranks: exchange.ranks(),
+        owned: sets.iter().map(ParticleSet::len).sum::<usize>() - halo_particles,
+        halo_particles,
+        exchanges: traffic.exchanges,
+        bytes_sent_per_step: 8.0 * traffic.values_sent as f64 / steps.max(1) as f64,
+        replans: traffic.replans,
+        migrated: traffic.migrated,
+        rebalances: traffic.rebalances,
+    })
 }

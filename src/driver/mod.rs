@@ -44,7 +44,7 @@ use sph_runtime::solver::{PrescribedMotion, Scheme, Solver, TimeStep};
 use sph_runtime::{KernelKind, ParticleSet};
 
 use crate::case::{Case, Finished, Fluid, History};
-use distribute::{Whole, any_rank, distribute};
+use distribute::{Whole, any_rank, distribute, halo_report};
 use output::Output;
 use progress::Progress;
 use watch::Watch;
@@ -486,21 +486,7 @@ fn run_in<const D: usize, C: Case<D> + ?Sized>(
             .collect(),
         iterations,
         scalar_groups,
-        halo: solver.exchange().map(|exchange| {
-            let traffic = exchange.traffic();
-            let fluid = solver.system.particles().sets().iter();
-            let halo_particles = fluid.flat_map(ParticleSet::tags).filter(|&&t| t == sph_runtime::Tag::Remote).count();
-            HaloReport {
-                ranks: exchange.ranks(),
-                owned: solver.system.particles().sets().iter().map(ParticleSet::len).sum::<usize>() - halo_particles,
-                halo_particles,
-                exchanges: traffic.exchanges,
-                bytes_sent_per_step: 8.0 * traffic.values_sent as f64 / steps.max(1) as f64,
-                replans: traffic.replans,
-                migrated: traffic.migrated,
-                rebalances: traffic.rebalances,
-            }
-        }),
+        halo: halo_report(&solver, steps),
     };
     if let Some(dir) = output.dir() {
         fs::write(dir.join("summary.json"), summary.to_json() + "\n")

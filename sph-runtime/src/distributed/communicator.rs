@@ -74,8 +74,9 @@ impl Communicator for SingleProcess {
     }
 }
 
-/// Fails unless `outgoing` has one message for each of `size` ranks.
-pub(super) fn one_a_rank(outgoing: &[Vec<f64>], size: usize) -> Result<()> {
+/// Fails unless `outgoing` has one message for each of `size` ranks: every transport's check
+/// of [`Communicator::exchange`]'s argument.
+pub fn one_a_rank(outgoing: &[Vec<f64>], size: usize) -> Result<()> {
     if outgoing.len() == size {
         Ok(())
     } else {

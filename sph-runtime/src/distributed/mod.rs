@@ -14,6 +14,6 @@ mod rows;
 #[cfg(test)]
 mod tests;
 
-pub use communicator::{Communicator, SingleProcess, max, min, sum};
+pub use communicator::{Communicator, SingleProcess, max, min, one_a_rank, sum};
 pub use in_process::InProcess;
 pub use partition::{GLOBAL_INDEX, PLANNED_POSITION, Partition, Traffic};

@@ -137,11 +137,6 @@ impl<const D: usize> Partition<D> {
         Ok(partition)
     }
 
-    /// The communicator, for the run's own reductions (its diagnostics).
-    pub fn communicator(&self) -> &dyn Communicator {
-        self.communicator.as_ref()
-    }
-
     /// The cuts of the domain now.
     pub fn decomposition(&self) -> &Decomposition<D> {
         &self.decomposition
@@ -189,8 +184,8 @@ impl<const D: usize> Partition<D> {
         let mut farthest = 0.0_f64;
         for set in system.particles().sets() {
             let (x, planned) = (set.vector(names::POSITION)?, set.vector(PLANNED_POSITION)?);
-            for i in owned_rows(set) {
-                farthest = farthest.max(domain.min_image(x[i] - planned[i]).norm());
+            for ((x, planned), _) in x.iter().zip(planned).zip(set.tags()).filter(|(_, t)| **t != Tag::Remote) {
+                farthest = farthest.max(domain.min_image(x - planned).norm());
             }
         }
         let farthest = communicator::max(self.communicator.as_ref(), farthest)?;
